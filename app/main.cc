@@ -1,0 +1,132 @@
+// mixsim: the command-line front end. Exit codes: 0 success, 2 bad input (world
+// file, parameters, plugin, arguments), 1 an internal error.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/output.h"
+#include "sim/runner.h"
+#include "sim/world_loader.h"
+
+namespace mixsim {
+namespace {
+
+// A progress bar on stderr, only on a terminal and only once a run has taken a second.
+class ProgressBar {
+ public:
+  ProgressBar() : enabled_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
+  ~ProgressBar() {
+    if (shown_) std::fputs("\r\033[K", stderr);
+  }
+  void operator()(double fraction) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    shown_ = true;
+    const int width = 40, filled = static_cast<int>(fraction * width);
+    std::string bar(filled, '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r[%s] %5.1f%%", bar.c_str(), 100.0 * fraction);
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_ = false, shown_ = false;
+  Clock::time_point start_, last_;
+};
+
+struct CommonArgs {
+  std::string world;
+  std::vector<std::string> sets;
+  std::vector<std::string> plugin_dirs;
+};
+
+void AddCommon(CLI::App* cmd, CommonArgs* a) {
+  cmd->add_option("world", a->world, "World file (YAML)")->required();
+  cmd->add_option("--set", a->sets, "Override a world value: key.path=value (repeatable)");
+  cmd->add_option("--plugin-dir", a->plugin_dirs,
+                  "Directory searched first for controller plugins (repeatable)");
+}
+
+int Run(const CommonArgs& a, std::string out_dir, bool force, bool quiet) {
+  const WorldSpec world = LoadWorld(a.world, a.sets);
+  if (out_dir.empty()) out_dir = world.output.dir;
+  OutputDirectory out(out_dir, force);  // refuses an existing directory before the run
+  RunResult result;
+  {
+    ProgressBar bar;
+    result = RunWorld(world, PluginSearchPath(a.plugin_dirs), [&](double f) { bar(f); });
+  }
+  for (const auto& [name, content] : result.files) out.Write(name, content);
+  out.Commit();
+  if (!quiet) {
+    std::cout << MetricsTable(world, result.metrics) << "  results in " << out_dir << "/\n";
+  }
+  return 0;
+}
+
+int Validate(const CommonArgs& a) {
+  const WorldSpec world = LoadWorld(a.world, a.sets);
+  // Creating the controller validates its parameters too.
+  LoadedController lc = LoadController(world, PluginSearchPath(a.plugin_dirs));
+  std::cout << a.world << ": ok (" << world.NumAvs() << " AVs + HV, " << world.Steps()
+            << " steps of " << world.dt_s << " s, controller " << world.controller.name << " "
+            << lc.plugin->descriptor().version << ", plant " << world.plant.type << ")\n";
+  return 0;
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"mixsim: a mixed-traffic platoon simulator (AV platoon + human-driven vehicle)"};
+  app.set_version_flag("--version", std::string(MixsimVersion()) + " (" + GitRevision() + ")");
+  app.require_subcommand(1);
+
+  CommonArgs run_args;
+  std::string out_dir;
+  bool force = false, quiet = false;
+  CLI::App* run = app.add_subcommand("run", "Run a world headless and write its results");
+  AddCommon(run, &run_args);
+  run->add_option("--out", out_dir, "Output directory (default: the world's output.dir)");
+  run->add_flag("--force", force, "Replace an existing output directory");
+  run->add_flag("--quiet", quiet, "Do not print the metrics table");
+
+  CommonArgs val_args;
+  CLI::App* validate = app.add_subcommand("validate", "Check a world file without running it");
+  AddCommon(validate, &val_args);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    if (*run) return Run(run_args, out_dir, force, quiet);
+    if (*validate) return Validate(val_args);
+  } catch (const ConfigError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mixsim: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
+
+}  // namespace
+}  // namespace mixsim
+
+int main(int argc, char** argv) { return mixsim::Main(argc, argv); }

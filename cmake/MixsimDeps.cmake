@@ -1,0 +1,19 @@
+# Every dependency is a Debian 12 package (scripts/setup-deps.sh installs them);
+# discovery follows docs/platform-notes of the project (see README).
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Ipopt 3.11's headers need HAVE_CSTDDEF or they stop with "don't have header file for stddef".
+target_compile_definitions(PkgConfig::IPOPT INTERFACE HAVE_CSTDDEF)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+if(MIXSIM_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(MIXSIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,8 @@
+# The plugin interface and the helpers every plugin links statically.
+add_library(mixsim_controller_api STATIC api/params.cc api/controller.cc)
+target_include_directories(mixsim_controller_api PUBLIC ${PROJECT_SOURCE_DIR})
+add_library(mixsim::controller_api ALIAS mixsim_controller_api)
+
+add_subdirectory(mpc)          # shared MPC core (static), used by nominal_mpc and gp_mpc
+add_subdirectory(acc)
+add_subdirectory(nominal_mpc)

@@ -1,0 +1,1 @@
+mixsim_add_controller(acc SOURCES acc.cc)

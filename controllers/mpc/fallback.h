@@ -1,0 +1,30 @@
+// What the MPC applies when a solve does not succeed (Ipopt's point is then not
+// trusted: after an infeasible solve it gave gaps down to 5 m, platform notes).
+//   1. The previous accepted plan, shifted by the steps since it was made, while it
+//      has steps left and still keeps the AV-AV gaps and speed limits from the
+//      measured state: it was planned with the HV in view.
+//   2. Otherwise a gap-keeping law: the leader tracks the reference, followers keep
+//      a constant time gap and never close below Delta. With the HV close behind,
+//      the leader brakes at most fallback_brake_mps2, because full braking in front
+//      of a human is how rear-end collisions happen.
+#pragma once
+
+#include <vector>
+
+#include "controllers/api/controller.h"
+#include "controllers/mpc/mpc_config.h"
+
+namespace mixsim {
+
+// True when the accelerations acc[av * horizon + i], i = offset..horizon-1, applied
+// from the measured state keep v_min <= v <= v_max and the AV-AV gaps >= Delta
+// from step gap_from_step on (within `tol`).
+bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const Observation& obs,
+                       const std::vector<double>& acc, int horizon, int offset, double tol = 1e-6);
+
+// The gap-keeping law, within the acceleration limits and the speed limits of the
+// next step.
+std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcConfig& cfg,
+                                      const Observation& obs);
+
+}  // namespace mixsim

@@ -1,0 +1,42 @@
+#include "controllers/mpc/mpc_config.h"
+
+#include <vector>
+
+namespace mixsim {
+namespace {
+
+std::array<double, 4> ReadFour(ParamReader* r, const char* key, const std::array<double, 4>& def) {
+  const std::vector<double> v = r->Doubles(key, {def.begin(), def.end()}, 4);
+  return {v[0], v[1], v[2], v[3]};
+}
+
+}  // namespace
+
+const char* ToString(QpFormulation f) {
+  return f == QpFormulation::kFull ? "full" : "condensed";
+}
+
+MpcConfig ReadMpcConfig(ParamReader* r) {
+  MpcConfig c;
+  c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1));
+  c.q_ref = r->Double("q_ref", c.q_ref, 0.0);
+  c.q_follow = r->Double("q_follow", c.q_follow, 0.0);
+  // R > 0 keeps the QP strictly convex, so the plan (and the warm start) is unique.
+  c.r_acc = r->PositiveDouble("r_acc", c.r_acc);
+  c.q_dv = r->Double("q_dv", c.q_dv, 0.0);
+  c.q_da = r->Double("q_da", c.q_da, 0.0);
+  c.slack_weight = r->PositiveDouble("slack_weight", c.slack_weight);
+  c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1));
+  c.tol = r->PositiveDouble("tol", c.tol);
+  c.max_iter = static_cast<int>(r->Int("max_iter", c.max_iter, 1, 100000));
+  c.warm_start = r->Bool("warm_start", c.warm_start);
+  const std::string form = r->Choice("formulation", ToString(c.formulation), {"full", "condensed"});
+  c.formulation = form == "full" ? QpFormulation::kFull : QpFormulation::kCondensed;
+  c.arx_c = ReadFour(r, "arx_c", c.arx_c);
+  c.arx_b = ReadFour(r, "arx_b", c.arx_b);
+  c.fallback_time_gap_s = r->Double("fallback_time_gap_s", c.fallback_time_gap_s, 0.0);
+  c.fallback_brake_mps2 = r->PositiveDouble("fallback_brake_mps2", c.fallback_brake_mps2);
+  return c;
+}
+
+}  // namespace mixsim

@@ -1,0 +1,54 @@
+// Settings of the platoon MPC of eq. (17), shared by nominal_mpc and gp_mpc.
+// One struct with the defaults, read strictly from controller.params; every
+// YAML key is spelled like its field.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "controllers/api/params.h"
+#include "models/arx.h"
+
+namespace mixsim {
+
+enum class QpFormulation {
+  kFull,       // states kept as variables, dynamics as sparse equalities
+  kCondensed,  // states substituted out: accelerations and slacks only
+};
+
+struct MpcConfig {
+  int horizon_steps = 6;   // N
+  double q_ref = 5.0;      // Q1 in (17a): leader speed vs reference
+  double q_follow = 5.0;   // Q2 in (17a): speed difference to the AV in front
+  double r_acc = 10.0;     // R in (17a): acceleration
+  double q_dv = 0.0;       // speed increments (v_{i+1} - v_i)^2
+  double q_da = 0.0;       // acceleration increments (acc_i - acc_{i-1})^2
+  // Cost per metre of AV-HV gap shortfall per step (L1 exact penalty on the slack
+  // of (17g)). 1e4 is above the gap multipliers seen on the paper's scenarios when
+  // the hard problem is feasible, so the slack stays 0 whenever it can (see
+  // platoon_qp.cc).
+  double slack_weight = 1e4;
+  // First predicted step i with gap constraints (17f)/(17g); p_1 is fixed by the
+  // measured state, so i = 1 can only make the problem infeasible.
+  int gap_from_step = 2;
+  double tol = 1e-6;       // Ipopt tol
+  int max_iter = 100;      // Ipopt max_iter
+  bool warm_start = true;  // start from the shifted previous solution
+  QpFormulation formulation = QpFormulation::kCondensed;
+  // (2): ARX coefficients of the HV prediction (17c).
+  std::array<double, 4> arx_c = ArxCoefficients::Paper().c;
+  std::array<double, 4> arx_b = ArxCoefficients::Paper().b;
+  // Fallback gap-keeping law (fallback.h), used when a solve fails.
+  double fallback_time_gap_s = 0.2;
+  // Strongest braking the fallback gives the leader while the HV is close behind.
+  double fallback_brake_mps2 = 2.0;
+
+  ArxCoefficients Arx() const { return ArxCoefficients{arx_c, arx_b}; }
+};
+
+// Reads the MpcConfig keys; the caller reads its own keys, then calls Finish().
+MpcConfig ReadMpcConfig(ParamReader* reader);
+
+const char* ToString(QpFormulation f);
+
+}  // namespace mixsim

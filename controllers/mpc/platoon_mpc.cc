@@ -1,0 +1,185 @@
+#include "controllers/mpc/platoon_mpc.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "controllers/mpc/fallback.h"
+
+namespace mixsim {
+namespace {
+
+const ControllerContext& Checked(const ControllerContext& ctx) {
+  if (ctx.num_avs < 1) throw std::invalid_argument("platoon mpc: needs at least one AV");
+  if (!(ctx.dt_s > 0.0)) throw std::invalid_argument("platoon mpc: dt_s must be > 0");
+  return ctx;
+}
+
+QpSolverOptions SolverOptions(const MpcConfig& cfg) {
+  QpSolverOptions o;
+  o.tol = cfg.tol;
+  o.max_iter = cfg.max_iter;
+  return o;
+}
+
+}  // namespace
+
+PlatoonMpc::PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg)
+    : ctx_(Checked(ctx)), cfg_(cfg), qp_(ctx, cfg) {
+  const QpStructure* solved = &qp_.structure();
+  if (cfg.formulation == QpFormulation::kCondensed) {
+    condensed_ = std::make_unique<CondensedQp>(qp_.structure(), qp_.num_free());
+    solved = &condensed_->structure();
+  }
+  solver_ = std::make_unique<IpoptQpSolver>(*solved, SolverOptions(cfg));
+  x_full_.assign(qp_.structure().num_vars, 0.0);
+}
+
+bool PlatoonMpc::ObservationUsable(const Observation& obs, std::string* why) const {
+  const size_t na = static_cast<size_t>(ctx_.num_avs);
+  if (obs.av_p_m.size() != na || obs.av_v_mps.size() != na) {
+    *why = "observation has " + std::to_string(obs.av_p_m.size()) + " AV positions and " +
+           std::to_string(obs.av_v_mps.size()) + " speeds, expected " + std::to_string(na);
+    return false;
+  }
+  if (obs.v_ref_mps.size() < static_cast<size_t>(cfg_.horizon_steps)) {
+    *why = "observation has " + std::to_string(obs.v_ref_mps.size()) +
+           " reference samples, expected " + std::to_string(cfg_.horizon_steps);
+    return false;
+  }
+  return true;
+}
+
+void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* cmd,
+                      Diagnostics* diag) {
+  *diag = Diagnostics{};
+  cmd->av_a_mps2.assign(ctx_.num_avs, 0.0);
+  try {
+    std::string why;
+    if (!ObservationUsable(obs, &why)) {
+      // Without one position and speed per AV no law can act: zeros, and say why.
+      diag->status = SolveStatus::kFailed;
+      diag->fallback_used = true;
+      diag->message = why;
+      if (obs.av_p_m.size() == cmd->av_a_mps2.size() && obs.av_v_mps.size() == cmd->av_a_mps2.size()) {
+        ApplyFallback(obs, cmd, diag);
+        diag->message = why + "; " + diag->message;
+      }
+      return;
+    }
+    StepUnchecked(obs, hv, cmd, diag);
+  } catch (const std::exception& e) {
+    diag->status = SolveStatus::kFailed;
+    diag->fallback_used = true;
+    diag->message = std::string("mpc exception: ") + e.what();
+  }
+}
+
+void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, Command* cmd,
+                               Diagnostics* diag) {
+  const int nz = qp_.num_free();
+  qp_.Update(obs, hv, &full_data_);
+  const QpData* data = &full_data_;
+  if (condensed_) {
+    condensed_->Update(full_data_, &condensed_data_);
+    data = &condensed_data_;
+  }
+
+  const QpStructure& solved = condensed_ ? condensed_->structure() : qp_.structure();
+  QpIterate cold;
+  const QpIterate* start = nullptr;
+  if (cfg_.warm_start && !iterate_.empty()) {
+    ShiftIterate(solved, &iterate_);
+    start = &iterate_;
+  } else if (!condensed_) {
+    cold.x.assign(qp_.structure().num_vars, 0.0);
+    start = &cold;
+  }
+  // Full space: the states of the start come from its accelerations, so the start
+  // satisfies the equalities of this step's measured state exactly.
+  if (!condensed_ && start) qp_.Rollout(obs, hv, const_cast<std::vector<double>*>(&start->x));
+
+  solver_->Solve(*data, start, &result_);
+  diag->status = result_.status;
+  diag->iterations = result_.iterations;
+  diag->message = result_.message;
+
+  if (!IsSuccess(result_.status)) {
+    ApplyFallback(obs, cmd, diag);
+    return;
+  }
+  std::copy(result_.iterate.x.begin(), result_.iterate.x.begin() + nz, x_full_.begin());
+  AcceptSolution(obs, hv, x_full_);
+  std::swap(iterate_, result_.iterate);
+
+  const int n = cfg_.horizon_steps;
+  for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.acc_mps2[av * n];
+  diag->plan_steps = n;
+  diag->plan_av_p_m = plan_.p_m;
+  diag->plan_hv_p_m = plan_.hv_p_mean_m;
+  diag->plan_hv_std_m.resize(n);
+  for (int i = 0; i < n; ++i) diag->plan_hv_std_m[i] = std::sqrt(plan_.hv_p_var_m2[i]);
+  diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
+}
+
+void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv,
+                                const std::vector<double>& x_in) {
+  const int n = cfg_.horizon_steps, na = ctx_.num_avs;
+  const VehicleLimits& lim = ctx_.limits;
+  std::vector<double>& x = x_full_;
+  if (&x != &x_in) x = x_in;
+  // Ipopt may sit a hair outside a bound (bound_relax_factor); clamp, then
+  // recompute the states so the plan satisfies (9) exactly.
+  for (int av = 0; av < na; ++av) {
+    for (int i = 0; i < n; ++i) x[qp_.acc(av, i)] = std::clamp(x[qp_.acc(av, i)], lim.a_min_mps2, lim.a_max_mps2);
+  }
+  qp_.Rollout(obs, hv, &x);
+
+  MpcPlan& p = plan_;
+  p.num_avs = na;
+  p.steps = n;
+  p.acc_mps2.resize(na * n);
+  p.v_mps.resize(na * n);
+  p.p_m.resize(na * n);
+  for (int av = 0; av < na; ++av) {
+    for (int i = 0; i < n; ++i) {
+      p.acc_mps2[av * n + i] = x[qp_.acc(av, i)];
+      p.v_mps[av * n + i] = x[qp_.vel(av, i + 1)];
+      p.p_m[av * n + i] = x[qp_.pos(av, i + 1)];
+    }
+  }
+  p.hv_v_mps.resize(n);
+  p.hv_p_mean_m.resize(n);
+  p.hv_v_mps[0] = obs.hv_v_mps;
+  for (int i = 1; i < n; ++i) p.hv_v_mps[i] = x[qp_.hv_vel(i)];
+  for (int i = 1; i <= n; ++i) p.hv_p_mean_m[i - 1] = x[qp_.hv_pos(i)];
+  p.hv_p_var_m2 = HvPositionVariance(hv, ctx_.dt_s, n);
+  p.hv_gap_shortfall_m.assign(n, 0.0);
+  for (int i = qp_.gap_from(); i <= n; ++i) {
+    // The slack the plan needs, from the rolled-out states rather than Ipopt's s_i,
+    // which an interior point leaves slightly positive.
+    const double gap = x[qp_.pos(na - 1, i)] - x[qp_.hv_pos(i)];
+    p.hv_gap_shortfall_m[i - 1] = std::max(0.0, full_data_.c_lower[qp_.hv_gap_row(i)] - gap);
+  }
+  has_plan_ = true;
+  plan_age_ = 0;
+}
+
+void PlatoonMpc::ApplyFallback(const Observation& obs, Command* cmd, Diagnostics* diag) {
+  diag->fallback_used = true;
+  const int n = cfg_.horizon_steps;
+  if (has_plan_) ++plan_age_;
+  std::string note;
+  if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.acc_mps2, n, plan_age_)) {
+    for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.acc_mps2[av * n + plan_age_];
+    note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps";
+  } else {
+    cmd->av_a_mps2 = GapKeepingCommand(ctx_, cfg_, obs);
+    note = "fallback: gap-keeping law";
+  }
+  diag->message = diag->message.empty() ? note : diag->message + "; " + note;
+}
+
+}  // namespace mixsim

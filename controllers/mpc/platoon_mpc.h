@@ -1,0 +1,70 @@
+// The receding-horizon controller of eq. (17): builds the step's QP, solves it with
+// Ipopt from the shifted previous solution, checks the outcome, and applies either
+// the plan's first accelerations or the fallback (fallback.h). nominal_mpc calls it
+// with an empty HvCorrection; gp_mpc passes its GP's mean and variance terms.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "controllers/api/controller.h"
+#include "controllers/mpc/condensed_qp.h"
+#include "controllers/mpc/ipopt_qp_solver.h"
+#include "controllers/mpc/mpc_config.h"
+#include "controllers/mpc/platoon_qp.h"
+
+namespace mixsim {
+
+// One solve's prediction. Row-major [av][i]; accelerations for i = 0..N-1, states
+// for i = 1..N.
+struct MpcPlan {
+  int num_avs = 0;
+  int steps = 0;
+  std::vector<double> acc_mps2;
+  std::vector<double> v_mps;
+  std::vector<double> p_m;
+  std::vector<double> hv_v_mps;     // v^H_i, i = 0..N-1 (i = 0 is the measurement)
+  std::vector<double> hv_p_mean_m;  // mu_i of (17d), i = 1..N
+  std::vector<double> hv_p_var_m2;  // Sigma_i of (17e), i = 1..N
+  std::vector<double> hv_gap_shortfall_m;  // slack of (17g), i = 1..N (0 where not imposed)
+};
+
+class PlatoonMpc {
+ public:
+  // Throws std::invalid_argument for a context it cannot control (no AV, T <= 0).
+  PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg);
+
+  int horizon_steps() const { return cfg_.horizon_steps; }
+  const MpcConfig& config() const { return cfg_; }
+  const PlatoonQp& qp() const { return qp_; }
+
+  // Never throws: solver trouble is reported in diag and handled by the fallback.
+  void Step(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
+
+  // The last accepted plan and how many steps ago it was made (0: this step);
+  // null before the first accepted solve. gp_mpc evaluates its GP along it.
+  const MpcPlan* last_plan() const { return has_plan_ ? &plan_ : nullptr; }
+  int plan_age_steps() const { return plan_age_; }
+
+ private:
+  void StepUnchecked(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
+  void AcceptSolution(const Observation& obs, const HvCorrection& hv, const std::vector<double>& x);
+  void ApplyFallback(const Observation& obs, Command* cmd, Diagnostics* diag);
+  bool ObservationUsable(const Observation& obs, std::string* why) const;
+
+  ControllerContext ctx_;
+  MpcConfig cfg_;
+  PlatoonQp qp_;
+  std::unique_ptr<CondensedQp> condensed_;  // null for the full formulation
+  std::unique_ptr<IpoptQpSolver> solver_;
+
+  QpData full_data_, condensed_data_;
+  QpIterate iterate_;  // last accepted primal-dual point, shifted each step
+  QpResult result_;
+  std::vector<double> x_full_;
+  MpcPlan plan_;
+  bool has_plan_ = false;
+  int plan_age_ = 0;
+};
+
+}  // namespace mixsim

@@ -1,0 +1,254 @@
+#include "controllers/mpc/platoon_qp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mixsim {
+namespace {
+
+using Triplet = Eigen::Triplet<double>;
+
+double At(const std::vector<double>& v, int i) {
+  return i < static_cast<int>(v.size()) ? v[i] : 0.0;
+}
+
+// Measured speeds at k-j, j = 0..3: element 0 is the current measurement.
+std::array<double, 4> HvHistory(const Observation& obs) {
+  return {obs.hv_v_mps, obs.hv_v_hist_mps[1], obs.hv_v_hist_mps[2], obs.hv_v_hist_mps[3]};
+}
+std::array<double, 4> LastAvHistory(const Observation& obs) {
+  return {obs.av_v_mps.back(), obs.last_av_v_hist_mps[1], obs.last_av_v_hist_mps[2],
+          obs.last_av_v_hist_mps[3]};
+}
+
+}  // namespace
+
+std::vector<double> HvPositionVariance(const HvCorrection& hv, double dt_s, int horizon) {
+  std::vector<double> var(horizon, 0.0);
+  double sigma = 0.0;
+  for (int i = 0; i < horizon; ++i) {
+    sigma += dt_s * dt_s * std::max(0.0, At(hv.variance_m2ps2, i));  // (17e)
+    var[i] = sigma;
+  }
+  return var;
+}
+
+PlatoonQp::PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg)
+    : ctx_(ctx), cfg_(cfg), arx_(cfg.Arx()) {
+  n_ = cfg.horizon_steps;
+  na_ = ctx.num_avs;
+  gap_from_ = cfg.gap_from_step;
+  num_free_ = na_ * n_ + num_gap_steps();
+  Build();
+}
+
+void PlatoonQp::Build() {
+  const double T = ctx_.dt_s;
+  const int num_vars = hv_pos(n_) + 1;
+  const int num_rows = num_vars - num_free_ + na_ * num_gap_steps();
+  s_.num_vars = num_vars;  // the row helpers below depend on it
+  s_.num_cons = num_rows;
+  std::vector<Triplet> h, a;
+
+  // (17a) cost; 0.5 x'Hx, so each weight enters H twice.
+  // The paper sums the tracking terms to i = k+N, which would reach v_{k+N+1}, one
+  // step past the last predicted state; i = 1..N is the horizon that exists.
+  auto square_of_difference = [&h](int x, int y, double w) {  // w (x - y)^2
+    h.emplace_back(x, x, 2 * w);
+    h.emplace_back(y, y, 2 * w);
+    h.emplace_back(x, y, -2 * w);
+    h.emplace_back(y, x, -2 * w);
+  };
+  for (int av = 0; av < na_; ++av) {
+    for (int i = 0; i < n_; ++i) {
+      h.emplace_back(acc(av, i), acc(av, i), 2 * cfg_.r_acc);
+      // acc_{n,-1} is the applied acceleration, a constant: its terms go to the gradient.
+      if (i == 0) h.emplace_back(acc(av, 0), acc(av, 0), 2 * cfg_.q_da);
+      else square_of_difference(acc(av, i), acc(av, i - 1), cfg_.q_da);
+    }
+    for (int i = 1; i <= n_; ++i) {
+      if (av == 0) h.emplace_back(vel(0, i), vel(0, i), 2 * cfg_.q_ref);
+      else square_of_difference(vel(av, i), vel(av - 1, i), cfg_.q_follow);
+      // By (9a) this is q_dv T^2 acc^2; kept on speeds as configured.
+      if (i == 1) h.emplace_back(vel(av, 1), vel(av, 1), 2 * cfg_.q_dv);
+      else square_of_difference(vel(av, i), vel(av, i - 1), cfg_.q_dv);
+    }
+  }
+
+  // State equalities, row r defines state variable num_free_ + r.
+  auto row_of = [this](int state_var) { return state_var - num_free_; };
+  for (int av = 0; av < na_; ++av) {
+    for (int i = 1; i <= n_; ++i) {
+      const int rv = row_of(vel(av, i)), rp = row_of(pos(av, i));
+      a.emplace_back(rv, vel(av, i), 1.0);  // (9a) v_i = v_{i-1} + T acc_{i-1}
+      a.emplace_back(rv, acc(av, i - 1), -T);
+      a.emplace_back(rp, pos(av, i), 1.0);  // (9b) p_i = p_{i-1} + T v_{i-1}
+      if (i >= 2) {
+        a.emplace_back(rv, vel(av, i - 1), -1.0);
+        a.emplace_back(rp, pos(av, i - 1), -1.0);
+        a.emplace_back(rp, vel(av, i - 1), -T);
+      }
+    }
+  }
+  // (17c) the ARX of (2) on predicted speeds where they exist (the HV reacts to the
+  // planned last-AV speeds), measured ones before step k+1; linear in the decisions.
+  for (int i = 1; i <= n_ - 1; ++i) {
+    const int r = row_of(hv_vel(i));
+    a.emplace_back(r, hv_vel(i), 1.0);
+    for (int j = 1; j <= 4; ++j) {
+      if (i - j < 1) continue;
+      a.emplace_back(r, hv_vel(i - j), arx_.c[j - 1]);
+      a.emplace_back(r, vel(na_ - 1, i - j), -arx_.b[j - 1]);
+    }
+  }
+  // (17d) HV position mean; the GP offset mu^d is a constant of Update().
+  for (int i = 1; i <= n_; ++i) {
+    const int r = row_of(hv_pos(i));
+    a.emplace_back(r, hv_pos(i), 1.0);
+    if (i >= 2) {
+      a.emplace_back(r, hv_pos(i - 1), -1.0);
+      a.emplace_back(r, hv_vel(i - 1), -T);
+    }
+  }
+  // (17f) AV-AV and (17g) AV-HV gaps, the latter softened by s_i >= 0.
+  for (int i = gap_from_; i <= n_; ++i) {
+    for (int av = 1; av < na_; ++av) {
+      a.emplace_back(av_gap_row(av, i), pos(av - 1, i), 1.0);
+      a.emplace_back(av_gap_row(av, i), pos(av, i), -1.0);
+    }
+    a.emplace_back(hv_gap_row(i), pos(na_ - 1, i), 1.0);
+    a.emplace_back(hv_gap_row(i), hv_pos(i), -1.0);
+    a.emplace_back(hv_gap_row(i), slack(i), 1.0);
+  }
+
+  s_.hessian.resize(num_vars, num_vars);
+  s_.hessian.setFromTriplets(h.begin(), h.end());
+  s_.jacobian.resize(num_rows, num_vars);
+  s_.jacobian.setFromTriplets(a.begin(), a.end());
+
+  s_.var_bounded.assign(num_vars, 0);
+  for (int j = 0; j < vel(0, 1); ++j) s_.var_bounded[j] = 1;  // (17h) acc, s >= 0
+  for (int av = 0; av < na_; ++av) {
+    for (int i = 1; i <= n_; ++i) s_.var_bounded[vel(av, i)] = 1;  // (17h) speed
+  }
+
+  // Warm-start shift maps: each series moves one step, its last element stays.
+  s_.var_next.resize(num_vars);
+  for (int j = 0; j < num_vars; ++j) s_.var_next[j] = j;
+  s_.con_next.resize(num_rows);
+  for (int r = 0; r < num_rows; ++r) s_.con_next[r] = r;
+  for (int av = 0; av < na_; ++av) {
+    for (int i = 0; i + 1 < n_; ++i) s_.var_next[acc(av, i)] = acc(av, i + 1);
+    for (int i = 1; i < n_; ++i) {
+      s_.var_next[vel(av, i)] = vel(av, i + 1);
+      s_.var_next[pos(av, i)] = pos(av, i + 1);
+      s_.con_next[row_of(vel(av, i))] = row_of(vel(av, i + 1));
+      s_.con_next[row_of(pos(av, i))] = row_of(pos(av, i + 1));
+    }
+  }
+  for (int i = 1; i + 1 <= n_ - 1; ++i) {
+    s_.var_next[hv_vel(i)] = hv_vel(i + 1);
+    s_.con_next[row_of(hv_vel(i))] = row_of(hv_vel(i + 1));
+  }
+  for (int i = 1; i < n_; ++i) {
+    s_.var_next[hv_pos(i)] = hv_pos(i + 1);
+    s_.con_next[row_of(hv_pos(i))] = row_of(hv_pos(i + 1));
+  }
+  for (int i = gap_from_; i < n_; ++i) {
+    s_.var_next[slack(i)] = slack(i + 1);
+    s_.con_next[hv_gap_row(i)] = hv_gap_row(i + 1);
+    for (int av = 1; av < na_; ++av) s_.con_next[av_gap_row(av, i)] = av_gap_row(av, i + 1);
+  }
+}
+
+void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d) const {
+  const double T = ctx_.dt_s;
+  const VehicleLimits& lim = ctx_.limits;
+  const int nv = s_.num_vars, nc = s_.num_cons;
+  d->gradient.assign(nv, 0.0);
+  d->x_lower.assign(nv, -kQpInf);
+  d->x_upper.assign(nv, kQpInf);
+  d->c_lower.assign(nc, 0.0);
+  d->c_upper.assign(nc, 0.0);
+  auto row_of = [this](int state_var) { return state_var - num_free_; };
+  auto set_row = [d](int r, double value) { d->c_lower[r] = d->c_upper[r] = value; };
+
+  for (int av = 0; av < na_; ++av) {
+    const double a_prev = At(obs.av_a_mps2, av);
+    d->gradient[acc(av, 0)] += -2 * cfg_.q_da * a_prev;
+    d->gradient[vel(av, 1)] += -2 * cfg_.q_dv * obs.av_v_mps[av];
+    if (av == 0) {
+      for (int i = 1; i <= n_; ++i) d->gradient[vel(0, i)] += -2 * cfg_.q_ref * At(obs.v_ref_mps, i - 1);
+    }
+    for (int i = 0; i < n_; ++i) {  // (17h)
+      d->x_lower[acc(av, i)] = lim.a_min_mps2;
+      d->x_upper[acc(av, i)] = lim.a_max_mps2;
+    }
+    for (int i = 1; i <= n_; ++i) {
+      d->x_lower[vel(av, i)] = lim.v_min_mps;
+      d->x_upper[vel(av, i)] = lim.v_max_mps;
+    }
+    set_row(row_of(vel(av, 1)), obs.av_v_mps[av]);
+    set_row(row_of(pos(av, 1)), obs.av_p_m[av] + T * obs.av_v_mps[av]);
+  }
+
+  const std::array<double, 4> vh = HvHistory(obs), vu = LastAvHistory(obs);
+  for (int i = 1; i <= n_ - 1; ++i) {  // (17c), the measured part
+    double known = 0.0;
+    for (int j = 1; j <= 4; ++j) {
+      if (i - j >= 1) continue;
+      known += -arx_.c[j - 1] * vh[j - i] + arx_.b[j - 1] * vu[j - i];
+    }
+    set_row(row_of(hv_vel(i)), known);
+  }
+  for (int i = 1; i <= n_; ++i) {  // (17d) with mu_0 = p^H_k, v^H_0 = v^H_k
+    double rhs = T * At(hv.mean_offset_mps, i - 1);
+    if (i == 1) rhs += obs.hv_p_m + T * obs.hv_v_mps;
+    set_row(row_of(hv_pos(i)), rhs);
+  }
+
+  const std::vector<double> var = HvPositionVariance(hv, T, n_);
+  for (int i = gap_from_; i <= n_; ++i) {
+    for (int av = 1; av < na_; ++av) {  // (17f)
+      d->c_lower[av_gap_row(av, i)] = ctx_.delta_m;
+      d->c_upper[av_gap_row(av, i)] = kQpInf;
+    }
+    // (17g) tightened by Phi^-1(p_def) sqrt(Sigma_i), a constant per solve.
+    d->c_lower[hv_gap_row(i)] = ctx_.delta_m + hv.quantile * std::sqrt(var[i - 1]);
+    d->c_upper[hv_gap_row(i)] = kQpInf;
+    d->x_lower[slack(i)] = 0.0;
+    d->gradient[slack(i)] = cfg_.slack_weight;
+  }
+}
+
+void PlatoonQp::Rollout(const Observation& obs, const HvCorrection& hv,
+                        std::vector<double>* xp) const {
+  std::vector<double>& x = *xp;
+  const double T = ctx_.dt_s;
+  for (int av = 0; av < na_; ++av) {
+    double v = obs.av_v_mps[av], p = obs.av_p_m[av];
+    for (int i = 1; i <= n_; ++i) {  // (9)
+      p += T * v;
+      v += T * x[acc(av, i - 1)];
+      x[vel(av, i)] = v;
+      x[pos(av, i)] = p;
+    }
+  }
+  const std::array<double, 4> vh = HvHistory(obs), vu = LastAvHistory(obs);
+  auto hv_speed = [&](int i) { return i <= 0 ? vh[-i] : x[hv_vel(i)]; };
+  auto last_av_speed = [&](int i) { return i <= 0 ? vu[-i] : x[vel(na_ - 1, i)]; };
+  for (int i = 1; i <= n_ - 1; ++i) {  // (17c)
+    double v = 0.0;
+    for (int j = 1; j <= 4; ++j) {
+      v += -arx_.c[j - 1] * hv_speed(i - j) + arx_.b[j - 1] * last_av_speed(i - j);
+    }
+    x[hv_vel(i)] = v;
+  }
+  double mu = obs.hv_p_m;
+  for (int i = 1; i <= n_; ++i) {  // (17d)
+    mu += T * hv_speed(i - 1) + T * At(hv.mean_offset_mps, i - 1);
+    x[hv_pos(i)] = mu;
+  }
+}
+
+}  // namespace mixsim

@@ -1,0 +1,75 @@
+// The QP of eq. (17) in full space: accelerations, slacks and predicted states are
+// all variables, tied together by sparse equalities for (9), (17c) and (17d).
+//
+// Variable order: accelerations acc_{n,i} (i = 0..N-1), AV-HV gap slacks s_i
+// (i = gap_from_step..N), then the states v_{n,i}, p_{n,i} (i = 1..N), v^H_i
+// (i = 1..N-1) and mu_i (i = 1..N). Constraint rows: one equality per state, in the
+// same order (row r defines state r, and only uses earlier states, so the
+// equality block is lower triangular in the states), then the gap inequalities.
+// The free variables coming first is what condensed_qp.h relies on.
+#pragma once
+
+#include <vector>
+
+#include "controllers/api/controller.h"
+#include "controllers/mpc/mpc_config.h"
+#include "controllers/mpc/qp.h"
+
+namespace mixsim {
+
+// What a GP adds to the nominal HV prediction for one solve, fixed during it so the
+// problem stays a convex QP. Empty vectors mean zero (the nominal MPC).
+struct HvCorrection {
+  std::vector<double> mean_offset_mps;  // mu^d_i of (17d), i = 0..N-1
+  std::vector<double> variance_m2ps2;   // Sigma^d_i of (17e), i = 0..N-1
+  double quantile = 0.0;                // Phi^-1(p_def) of (17g)
+};
+
+class PlatoonQp {
+ public:
+  PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg);
+
+  const QpStructure& structure() const { return s_; }
+  // Accelerations and slacks, the first num_free() variables.
+  int num_free() const { return num_free_; }
+  // The first num_states() rows are the state equalities.
+  int num_states() const { return s_.num_vars - num_free_; }
+
+  // The step-k vectors: cost terms on the reference, bounds, and the constants of
+  // the equalities (measured state) and of the gap rows (tightening).
+  void Update(const Observation& obs, const HvCorrection& hv, QpData* data) const;
+  // Fills the states of x from its accelerations by (9), (17c), (17d): the
+  // equality rows, solved forward. x must have structure().num_vars entries.
+  void Rollout(const Observation& obs, const HvCorrection& hv, std::vector<double>* x) const;
+
+  int horizon() const { return n_; }
+  int num_avs() const { return na_; }
+  int gap_from() const { return gap_from_; }  // first step with gap rows; > N: none
+  int num_gap_steps() const { return n_ - gap_from_ + 1 > 0 ? n_ - gap_from_ + 1 : 0; }
+
+  int acc(int av, int i) const { return av * n_ + i; }                   // i = 0..N-1
+  int slack(int i) const { return na_ * n_ + (i - gap_from_); }         // i = gap_from..N
+  int vel(int av, int i) const { return num_free_ + av * n_ + i - 1; }  // i = 1..N
+  int pos(int av, int i) const { return vel(na_ - 1, n_) + 1 + av * n_ + i - 1; }
+  int hv_vel(int i) const { return pos(na_ - 1, n_) + i; }            // i = 1..N-1
+  int hv_pos(int i) const { return pos(na_ - 1, n_) + (n_ - 1) + i; }  // mu_i, i = 1..N
+  // Gap rows: AV av-1 to av (av = 1..N_a-1), and last AV to HV, at step i.
+  int av_gap_row(int av, int i) const {
+    return num_states() + (av - 1) * num_gap_steps() + (i - gap_from_);
+  }
+  int hv_gap_row(int i) const { return num_states() + (na_ - 1) * num_gap_steps() + i - gap_from_; }
+
+ private:
+  void Build();
+
+  ControllerContext ctx_;
+  MpcConfig cfg_;
+  ArxCoefficients arx_;
+  int n_ = 0, na_ = 0, gap_from_ = 0, num_free_ = 0;
+  QpStructure s_;
+};
+
+// (17e) Sigma_i, i = 1..N (Sigma_0 = 0): the HV position variance.
+std::vector<double> HvPositionVariance(const HvCorrection& hv, double dt_s, int horizon);
+
+}  // namespace mixsim

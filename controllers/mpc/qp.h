@@ -1,0 +1,48 @@
+// A convex QP in the form the solver takes:
+//   min 0.5 x'Hx + g'x   s.t.  c_lower <= A x <= c_upper,  x_lower <= x <= x_upper.
+// The matrices are fixed for a controller's life (QpStructure); only vectors change
+// from one control step to the next (QpData). That split is what lets Ipopt be told
+// the problem is a QP and lets a condensed form be precomputed once.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+namespace mixsim {
+
+inline constexpr double kQpInf = std::numeric_limits<double>::infinity();
+
+using SparseMatrix = Eigen::SparseMatrix<double>;  // column-major
+
+struct QpStructure {
+  int num_vars = 0;
+  int num_cons = 0;
+  SparseMatrix hessian;   // H, symmetric, both triangles stored
+  SparseMatrix jacobian;  // A, num_cons x num_vars
+  // 1 where a variable has a finite bound at every step (its values are in QpData).
+  std::vector<char> var_bounded;
+  // For warm starts: the index of the same quantity one prediction step later,
+  // or the index itself for the last step and for quantities without a time index.
+  std::vector<int> var_next;
+  std::vector<int> con_next;
+};
+
+struct QpData {
+  std::vector<double> gradient;
+  std::vector<double> x_lower, x_upper;
+  std::vector<double> c_lower, c_upper;
+};
+
+// A primal-dual point (Ipopt's x, z_L, z_U, lambda).
+struct QpIterate {
+  std::vector<double> x, z_lower, z_upper, lambda;
+  bool empty() const { return x.empty(); }
+};
+
+// Moves an iterate one prediction step forward for a warm start; the last step
+// keeps its value.
+void ShiftIterate(const QpStructure& s, QpIterate* it);
+
+}  // namespace mixsim

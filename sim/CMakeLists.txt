@@ -1,0 +1,26 @@
+# sim/: world spec, plants, the loop, logging, metrics, plugin loading. No GL, no FFmpeg.
+set(MIXSIM_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/sim/version.h)
+add_custom_target(mixsim_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${MIXSIM_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${MIXSIM_VERSION_HEADER}
+  COMMENT "Recording the git revision")
+
+add_library(mixsim_sim STATIC
+  reference.cc
+  world_spec.cc
+  world_loader.cc
+  yaml_params.cc
+  plugin_loader.cc
+  kinematic_plant.cc
+  simulation.cc
+  metrics.cc
+  output.cc
+  sha256.cc
+  runner.cc
+)
+add_dependencies(mixsim_sim mixsim_git_revision)
+target_include_directories(mixsim_sim PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(mixsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mixsim_sim PUBLIC mixsim_models mixsim_controller_api yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
+add_library(mixsim::sim ALIAS mixsim_sim)

@@ -1,0 +1,57 @@
+#include "sim/kinematic_plant.h"
+
+#include <algorithm>
+
+namespace mixsim {
+
+KinematicPlant::KinematicPlant(const WorldSpec& world, std::unique_ptr<DriverModel> driver)
+    : world_(world), driver_(std::move(driver)) {}
+
+void KinematicPlant::Reset(SimState* s) {
+  const int n = world_.NumAvs();
+  s->step = 0;
+  s->t_s = 0.0;
+  s->av_p_m.resize(n);
+  s->av_v_mps.resize(n);
+  s->av_a_mps2.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    s->av_p_m[i] = world_.avs[i].p0_m;
+    s->av_v_mps[i] = world_.avs[i].v0_mps;
+  }
+  s->hv_p_m = world_.hv.p0_m;
+  s->hv_v_mps = world_.hv.v0_mps;
+  s->hv_a_mps2 = 0.0;
+  s->hv_v_hist_mps.fill(world_.hv.v0_mps);
+  s->last_av_v_hist_mps.fill(world_.avs.back().v0_mps);
+  driver_->Reset(world_.hv.v0_mps, world_.avs.back().v0_mps);
+}
+
+void KinematicPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
+  const double T = world_.dt_s;
+  const VehicleLimits& lim = world_.limits;
+  const int n = world_.NumAvs();
+  applied->av_a_mps2.resize(n);
+  // The HV reacts to the last AV's speed at t_k, before the AVs move.
+  const double hv_v_next = driver_->Step(s->av_v_mps[n - 1]);
+  for (int i = 0; i < n; ++i) {
+    double a = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
+    double v_next = s->av_v_mps[i] + T * a;  // (9a)
+    if (v_next < 0.0) {
+      v_next = 0.0;
+      a = -s->av_v_mps[i] / T;
+    }
+    s->av_p_m[i] += T * s->av_v_mps[i];  // (9b)
+    s->av_v_mps[i] = v_next;
+    s->av_a_mps2[i] = a;
+    applied->av_a_mps2[i] = a;
+  }
+  s->hv_p_m += T * s->hv_v_mps;  // (10b)
+  s->hv_a_mps2 = (hv_v_next - s->hv_v_mps) / T;
+  s->hv_v_mps = hv_v_next;
+  PushHistory(&s->hv_v_hist_mps, s->hv_v_mps);
+  PushHistory(&s->last_av_v_hist_mps, s->av_v_mps[n - 1]);
+  s->step += 1;
+  s->t_s = static_cast<double>(s->step) * T;
+}
+
+}  // namespace mixsim

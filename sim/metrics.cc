@@ -1,0 +1,94 @@
+#include "sim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mixsim {
+
+TimingStats ComputeTimingStats(std::vector<double> x) {
+  TimingStats t;
+  if (x.empty()) return t;
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  t.mean_s = sum / static_cast<double>(x.size());
+  double ss = 0.0;
+  for (double v : x) ss += (v - t.mean_s) * (v - t.mean_s);
+  t.std_s = std::sqrt(ss / static_cast<double>(x.size()));
+  std::sort(x.begin(), x.end());
+  t.max_s = x.back();
+  const size_t rank = static_cast<size_t>(std::ceil(0.99 * static_cast<double>(x.size())));
+  t.p99_s = x[std::max<size_t>(rank, 1) - 1];
+  return t;
+}
+
+std::vector<double> Gaps(const SimState& s) {
+  std::vector<double> g;
+  const size_t n = s.av_p_m.size();
+  for (size_t i = 1; i < n; ++i) g.push_back(s.av_p_m[i - 1] - s.av_p_m[i]);
+  g.push_back(s.av_p_m[n - 1] - s.hv_p_m);
+  return g;
+}
+
+std::vector<std::string> VehicleNames(int num_avs) {
+  std::vector<std::string> names;
+  for (int i = 0; i < num_avs; ++i) names.push_back("av" + std::to_string(i + 1));
+  names.push_back("hv");
+  return names;
+}
+
+void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
+  world_ = &world;
+  m_ = RunMetrics{};
+  const double inf = std::numeric_limits<double>::infinity();
+  m_.min_gap_av_av_m = inf;
+  m_.min_gap_av_hv_m = inf;
+  m_.min_gap_m.assign(world.NumAvs(), inf);
+  colliding_.assign(world.NumAvs(), false);
+  p0_ = s.av_p_m;
+  p0_.push_back(s.hv_p_m);
+  controller_times_.clear();
+  steps_below_delta_ = 0;
+  controller_times_.reserve(static_cast<size_t>(world.Steps()));
+}
+
+void MetricsCollector::Sample(const SimState& s) {
+  const std::vector<double> g = Gaps(s);
+  const int n = world_->NumAvs();
+  for (int i = 0; i < n; ++i) {
+    m_.min_gap_m[i] = std::min(m_.min_gap_m[i], g[i]);
+    if (i + 1 < n) {
+      m_.min_gap_av_av_m = std::min(m_.min_gap_av_av_m, g[i]);
+    } else {
+      m_.min_gap_av_hv_m = std::min(m_.min_gap_av_hv_m, g[i]);
+    }
+    // Positions are front bumpers: the two bodies overlap once the gap is below
+    // the length of the vehicle in front.
+    const bool hit = g[i] < world_->avs[i].length_m;
+    if (hit && !colliding_[i]) ++m_.collisions;
+    colliding_[i] = hit;
+  }
+}
+
+void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
+  Sample(before);
+  const std::vector<double> g = Gaps(before);
+  if (*std::min_element(g.begin(), g.end()) < world_->delta_m) ++steps_below_delta_;
+  controller_times_.push_back(rec.controller_time_s);
+  if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;
+  if (rec.diagnostics.fallback_used) ++m_.fallback_steps;
+  m_.slack_max_m = std::max(m_.slack_max_m, rec.diagnostics.slack_max_m);
+}
+
+void MetricsCollector::OnEnd(const SimState& s) {
+  Sample(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
+  m_.distance_m.clear();
+  for (size_t i = 0; i < s.av_p_m.size(); ++i) m_.distance_m.push_back(s.av_p_m[i] - p0_[i]);
+  m_.distance_m.push_back(s.hv_p_m - p0_.back());
+  m_.controller_time = ComputeTimingStats(controller_times_);
+  m_.steps = s.step;
+  m_.time_below_delta_s = static_cast<double>(steps_below_delta_) * world_->dt_s;
+  m_.sim_time_s = s.t_s;
+}
+
+}  // namespace mixsim

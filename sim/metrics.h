@@ -1,0 +1,59 @@
+// Safety, efficiency and timing figures of one run (metrics.json).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.h"
+
+namespace mixsim {
+
+struct TimingStats {
+  double mean_s = 0.0, max_s = 0.0, std_s = 0.0, p99_s = 0.0;
+};
+// Population standard deviation; p99 by the nearest-rank method.
+TimingStats ComputeTimingStats(std::vector<double> samples_s);
+
+struct RunMetrics {
+  std::vector<double> distance_m;  // av1..avN, then hv
+  double min_gap_av_av_m = 0.0;    // over all AV pairs and states (inf with one AV)
+  double min_gap_av_hv_m = 0.0;
+  std::vector<double> min_gap_m;   // per consecutive pair, front to back
+  double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ
+  int collisions = 0;              // events: a gap falling below the front vehicle's length
+  TimingStats controller_time;
+  int solver_failures = 0;         // steps whose status was not a success
+  int fallback_steps = 0;
+  double slack_max_m = 0.0;
+  std::int64_t steps = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;        // set by the caller
+};
+
+// Consecutive gaps p_front - p_back, AVs then the last AV to the HV.
+std::vector<double> Gaps(const SimState& s);
+
+class MetricsCollector final : public RunObserver {
+ public:
+  void OnStart(const WorldSpec& world, const SimState& state) override;
+  void OnStep(const SimState& before, const StepRecord& record) override;
+  void OnEnd(const SimState& final_state) override;
+  const RunMetrics& metrics() const { return m_; }
+  RunMetrics& metrics() { return m_; }
+
+ private:
+  void Sample(const SimState& s);
+
+  const WorldSpec* world_ = nullptr;
+  RunMetrics m_;
+  std::vector<double> p0_;
+  std::vector<bool> colliding_;
+  std::vector<double> controller_times_;
+  std::int64_t steps_below_delta_ = 0;
+};
+
+// The names used in files and tables: av1..avN, hv.
+std::vector<std::string> VehicleNames(int num_avs);
+
+}  // namespace mixsim

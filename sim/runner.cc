@@ -1,0 +1,56 @@
+#include "sim/runner.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "sim/kinematic_plant.h"
+#include "sim/output.h"
+#include "sim/simulation.h"
+
+namespace mixsim {
+
+LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs) {
+  LoadedController lc;
+  try {
+    lc.plugin = ControllerPlugin::Load(world.controller.name, plugin_dirs);
+  } catch (const PluginError& e) {
+    throw ConfigError(world.controller.name_mark, "controller.name", e.what());
+  }
+  lc.controller = lc.plugin->Create(world.MakeControllerContext(), world.controller.params);
+  return lc;
+}
+
+namespace {
+
+std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world) {
+  return std::make_unique<ArxDriver>(world.driver.arx);
+}
+
+}  // namespace
+
+RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,
+                   const std::function<void(double)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LoadedController lc = LoadController(world, plugin_dirs);
+  KinematicPlant plant(world, MakeDriver(world));
+  Simulation sim(world, lc.controller.get(), &plant);
+  MetricsCollector metrics;
+  TrajectoryLogger log;
+  RunToEnd(&sim, world, {&metrics, &log}, progress);
+  RunResult r;
+  r.metrics = metrics.metrics();
+  r.metrics.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ManifestInfo info;
+  info.controller_name = lc.plugin->descriptor().name;
+  info.controller_version = lc.plugin->descriptor().version;
+  info.plugin_file = std::filesystem::path(lc.plugin->path()).filename().string();
+  r.files["trajectory.csv"] = log.csv();
+  r.files["timing.csv"] = log.timing_csv();
+  if (world.output.write_plan) r.files["plan.csv"] = log.plan_csv();
+  r.files["metrics.json"] = MetricsJson(world, r.metrics);
+  r.files["manifest.json"] = ManifestJson(world, info);
+  return r;
+}
+
+}  // namespace mixsim

@@ -1,0 +1,31 @@
+// One complete run of a world: load the controller plugin, build the plant, step to
+// the end, and collect every output file's content. The CLI's `run` and `compare`
+// (and tests) use this; writing to disk is the caller's job.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/metrics.h"
+#include "sim/plugin_loader.h"
+#include "sim/world_spec.h"
+
+namespace mixsim {
+
+// Loads the world's controller plugin and creates the controller; throws
+// ConfigError (at controller.name for a plugin that cannot be loaded, at the
+// parameter for a bad one).
+LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs);
+
+struct RunResult {
+  RunMetrics metrics;
+  std::map<std::string, std::string> files;  // file name -> content
+};
+
+RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,
+                   const std::function<void(double)>& progress = {});
+
+}  // namespace mixsim

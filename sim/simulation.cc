@@ -1,0 +1,67 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+
+namespace mixsim {
+
+Simulation::Simulation(const WorldSpec& world, Controller* controller, Plant* plant)
+    : world_(world), controller_(controller), plant_(plant) {
+  preview_steps_ = std::max(1, controller_->PreviewSteps());
+  Reset();
+}
+
+void Simulation::Reset() { plant_->Reset(&state_); }
+
+void Simulation::Observe() {
+  obs_.step = state_.step;
+  obs_.t_s = state_.t_s;
+  obs_.av_p_m = state_.av_p_m;
+  obs_.av_v_mps = state_.av_v_mps;
+  obs_.av_a_mps2 = state_.av_a_mps2;
+  obs_.hv_p_m = state_.hv_p_m;
+  obs_.hv_v_mps = state_.hv_v_mps;
+  obs_.hv_v_hist_mps = state_.hv_v_hist_mps;
+  obs_.last_av_v_hist_mps = state_.last_av_v_hist_mps;
+  obs_.v_ref_mps.resize(preview_steps_);
+  for (int i = 0; i < preview_steps_; ++i) {
+    // Time from the step index, never by accumulation, so every run sees the same floats.
+    obs_.v_ref_mps[i] = world_.reference.profile.At(static_cast<double>(state_.step + 1 + i) * world_.dt_s);
+  }
+}
+
+const StepRecord& Simulation::Step() {
+  Observe();
+  record_.step = state_.step;
+  record_.t_s = state_.t_s;
+  record_.v_ref_mps = world_.reference.profile.At(state_.t_s);
+  record_.diagnostics = Diagnostics{};
+  cmd_.av_a_mps2.assign(world_.NumAvs(), 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  controller_->Step(obs_, &cmd_, &record_.diagnostics);
+  const auto t1 = std::chrono::steady_clock::now();
+  record_.controller_time_s = std::chrono::duration<double>(t1 - t0).count();
+  if (static_cast<int>(cmd_.av_a_mps2.size()) != world_.NumAvs()) {
+    // A broken plugin is an internal error, not bad input: stop loudly.
+    throw std::logic_error("controller '" + world_.controller.name + "' returned " +
+                           std::to_string(cmd_.av_a_mps2.size()) + " accelerations for " +
+                           std::to_string(world_.NumAvs()) + " AVs");
+  }
+  plant_->Advance(cmd_, &state_, &record_.command);
+  record_.hv_a_mps2 = state_.hv_a_mps2;
+  return record_;
+}
+
+void RunToEnd(Simulation* sim, const WorldSpec& world, const std::vector<RunObserver*>& observers,
+              const std::function<void(double)>& progress) {
+  for (RunObserver* o : observers) o->OnStart(world, sim->state());
+  const double total = static_cast<double>(world.Steps());
+  while (!sim->Done()) {
+    const SimState before = sim->state();
+    const StepRecord& rec = sim->Step();
+    for (RunObserver* o : observers) o->OnStep(before, rec);
+    if (progress) progress(static_cast<double>(sim->state().step) / total);
+  }
+  for (RunObserver* o : observers) o->OnEnd(sim->state());
+}
+
+}  // namespace mixsim

@@ -1,0 +1,52 @@
+// The closed loop: observe, control, advance, for every control step of a world.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "controllers/api/controller.h"
+#include "sim/plant.h"
+#include "sim/sim_state.h"
+#include "sim/world_spec.h"
+
+namespace mixsim {
+
+// Something that watches a run (logger, metrics, renderer). It only reads.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void OnStart(const WorldSpec& world, const SimState& state) = 0;
+  // `before` is the state at t_k; `record` what was applied over [t_k, t_{k+1}].
+  virtual void OnStep(const SimState& before, const StepRecord& record) = 0;
+  virtual void OnEnd(const SimState& final_state) = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(const WorldSpec& world, Controller* controller, Plant* plant);
+
+  void Reset();
+  bool Done() const { return state_.step >= world_.Steps(); }
+  // One control step; returns what was done.
+  const StepRecord& Step();
+  const SimState& state() const { return state_; }
+
+ private:
+  void Observe();
+
+  const WorldSpec& world_;
+  Controller* controller_;
+  Plant* plant_;
+  SimState state_;
+  Observation obs_;
+  Command cmd_;
+  StepRecord record_;
+  int preview_steps_ = 1;
+};
+
+// Runs the world to its end, calling each observer; `progress` (if set) gets the
+// fraction done after each step.
+void RunToEnd(Simulation* sim, const WorldSpec& world, const std::vector<RunObserver*>& observers,
+              const std::function<void(double)>& progress = {});
+
+}  // namespace mixsim

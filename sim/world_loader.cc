@@ -1,0 +1,327 @@
+#include "sim/world_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sim/yaml_params.h"
+
+namespace mixsim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// Reading context: the source and the document, so nested maps can be fetched.
+struct Ctx {
+  YamlSource src;
+};
+
+VehicleLimits ReadLimits(const YAML::Node& node, const std::string& path, const Ctx& ctx) {
+  VehicleLimits l;
+  const Params p = MapToParams(node, path, ctx.src);
+  ParamReader r(p);
+  l.v_min_mps = r.Double("v_min_mps", l.v_min_mps, 0.0);
+  l.v_max_mps = r.PositiveDouble("v_max_mps", l.v_max_mps);
+  l.a_min_mps2 = r.Double("a_min_mps2", l.a_min_mps2, -kInf, 0.0);
+  l.a_max_mps2 = r.Double("a_max_mps2", l.a_max_mps2, 0.0);
+  r.Finish();
+  if (!(l.v_min_mps < l.v_max_mps)) {
+    r.Fail("v_min_mps", "expected v_min_mps < v_max_mps = " + Num(l.v_max_mps) + ", got " +
+                            Num(l.v_min_mps));
+  }
+  if (!(l.a_min_mps2 < l.a_max_mps2)) {
+    r.Fail("a_min_mps2", "expected a_min_mps2 < a_max_mps2 = " + Num(l.a_max_mps2) + ", got " +
+                             Num(l.a_min_mps2));
+  }
+  return l;
+}
+
+VehicleSpec ReadVehicle(ParamReader& r, const VehicleSpec& defaults) {
+  VehicleSpec v = defaults;
+  v.p0_m = r.Double("p0_m", v.p0_m);
+  v.v0_mps = r.Double("v0_mps", v.v0_mps, 0.0);
+  v.length_m = r.PositiveDouble("length_m", v.length_m);
+  return v;
+}
+
+void ReadPlatoon(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
+  const Params p = MapToParams(node, path, ctx.src);
+  ParamReader r(p);
+  w->delta_m = r.PositiveDouble("delta_m", w->delta_m);
+  VehicleSpec defaults;
+  defaults.length_m = r.PositiveDouble("length_m", defaults.length_m);
+  if (r.Has("limits")) {
+    r.Use("limits");
+    w->limits = ReadLimits(node["limits"], path + ".limits", ctx);
+  }
+  const bool has_list = r.Has("avs");
+  const bool has_count = r.Has("count");
+  if (has_list == has_count) {
+    r.Fail(has_list ? "count" : "avs",
+           has_list ? "expected either avs or count, got both"
+                    : "missing key; expected avs (a list of vehicles) or count with spacing_m");
+  }
+  if (has_list) {
+    r.Use("avs");
+    const YAML::Node list = node["avs"];
+    const std::string lpath = path + ".avs";
+    if (!list.IsSequence() || list.size() == 0) {
+      r.Fail("avs", "expected a non-empty list of vehicles");
+    }
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string ipath = lpath + "[" + std::to_string(i) + "]";
+      const Params vp = MapToParams(list[i], ipath, ctx.src);
+      ParamReader vr(vp);
+      vr.Require("p0_m", "the initial position in m");
+      w->avs.push_back(ReadVehicle(vr, defaults));
+      vr.Finish();
+      if (i > 0 && !(w->avs[i].p0_m < w->avs[i - 1].p0_m)) {
+        vr.Fail("p0_m", "expected a position behind the AV ahead (< " + Num(w->avs[i - 1].p0_m) +
+                            "), got " + Num(w->avs[i].p0_m));
+      }
+    }
+  } else {
+    const int count = static_cast<int>(r.Int("count", 2, 1, 1000));
+    const double spacing = r.PositiveDouble("spacing_m", 1.2 * w->delta_m);
+    VehicleSpec v = defaults;
+    v.p0_m = r.Double("leader_p0_m", 0.0);
+    v.v0_mps = r.Double("v0_mps", 0.0, 0.0);
+    for (int i = 0; i < count; ++i) {
+      w->avs.push_back(v);
+      v.p0_m -= spacing;
+    }
+  }
+  r.Finish();
+}
+
+void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
+  const Params p = MapToParams(node, path, ctx.src);
+  ParamReader r(p);
+  r.Require("p0_m", "the initial position in m");
+  w->hv = ReadVehicle(r, VehicleSpec{0.0, 0.0, 4.8});
+  if (r.Has("driver")) {
+    r.Use("driver");
+    const std::string dpath = path + ".driver";
+    const Params dp = MapToParams(node["driver"], dpath, ctx.src);
+    ParamReader dr(dp);
+    w->driver.model = dr.Choice("model", "arx", {"arx"});
+    const ArxCoefficients paper = ArxCoefficients::Paper();
+    const auto c = dr.Doubles("arx_c", {paper.c.begin(), paper.c.end()}, 4);
+    const auto b = dr.Doubles("arx_b", {paper.b.begin(), paper.b.end()}, 4);
+    std::copy(c.begin(), c.end(), w->driver.arx.c.begin());
+    std::copy(b.begin(), b.end(), w->driver.arx.b.begin());
+    dr.Finish();
+  }
+  r.Finish();
+  const VehicleSpec& last = w->avs.back();
+  if (!(w->hv.p0_m < last.p0_m)) {
+    r.Fail("p0_m", "expected a position behind the last AV (< " + Num(last.p0_m) + "), got " +
+                       Num(w->hv.p0_m));
+  }
+}
+
+void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& ctx,
+                   WorldSpec* w) {
+  const Params p = MapToParams(node, path, ctx.src);
+  ParamReader r(p);
+  ReferenceSpec& ref = w->reference;
+  ref.type = r.Choice("type", "steps", {"steps", "csv", "wltp"});
+  if (ref.type == "steps") {
+    const double initial = r.Double("initial_mps", 0.0, 0.0);
+    std::vector<std::pair<double, double>> steps;
+    if (r.Has("steps")) {
+      r.Use("steps");
+      const YAML::Node list = node["steps"];
+      if (!list.IsSequence()) r.Fail("steps", "expected a list of {t_s, v_mps} maps");
+      for (size_t i = 0; i < list.size(); ++i) {
+        const std::string ipath = path + ".steps[" + std::to_string(i) + "]";
+        const Params sp = MapToParams(list[i], ipath, ctx.src);
+        ParamReader sr(sp);
+        sr.Require("t_s", "the step time in s");
+        sr.Require("v_mps", "the new reference speed in m/s");
+        const double t = sr.Double("t_s", 0.0, 0.0);
+        const double v = sr.Double("v_mps", 0.0, 0.0);
+        sr.Finish();
+        if (!steps.empty() && !(t > steps.back().first)) {
+          sr.Fail("t_s", "expected a time after the previous step (> " + Num(steps.back().first) +
+                             "), got " + Num(t));
+        }
+        steps.emplace_back(t, v);
+      }
+    }
+    ref.profile = ReferenceProfile::Steps(initial, std::move(steps));
+  } else {
+    r.Require("file", ref.type == "wltp" ? "the WLTP CSV, e.g. ../data/wltp_class3.csv"
+                                         : "a CSV file with columns t_s and v_mps");
+    ref.file = r.Path("file", "");
+    if (ref.type == "wltp") {
+      ref.time_scale = r.PositiveDouble("time_scale", 1.0);
+      ref.profile = LoadWltpProfile(ref.file, ref.time_scale);
+    } else {
+      ProfileSamples s = ReadProfileCsv(ref.file);
+      ref.profile = ReferenceProfile::Linear(std::move(s.t_s), std::move(s.v_mps));
+    }
+  }
+  r.Finish();
+}
+
+void ReadController(const YAML::Node& node, const std::string& path, const Ctx& ctx,
+                    WorldSpec* w) {
+  const Params p = MapToParams(node, path, ctx.src);
+  ParamReader r(p);
+  r.Require("name", "a controller plugin name such as acc or nominal_mpc");
+  w->controller.name = r.String("name", "");
+  for (const ParamEntry& e : p.entries) {
+    if (e.key == "name") w->controller.name_mark = e.mark;
+  }
+  const std::string& n = w->controller.name;
+  const bool ok = !n.empty() && n.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") ==
+                                    std::string::npos;
+  if (!ok) r.Fail("name", "expected a plugin name of lower-case letters, digits and _, got '" + n + "'");
+  if (r.Has("params")) {
+    r.Use("params");
+    w->controller.params = MapToParams(node["params"], path + ".params", ctx.src);
+  } else {
+    w->controller.params.key_path = path + ".params";
+    w->controller.params.mark = p.mark;
+    w->controller.params.base_dir = ctx.src.base_dir;
+  }
+  r.Finish();
+}
+
+void ReadPaper(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
+  const Params p = MapToParams(node, path, ctx.src);
+  for (const ParamEntry& e : p.entries) {
+    const std::string cpath = path + "." + e.key;
+    const Params cp = MapToParams(node[e.key], cpath, ctx.src);
+    ParamReader cr(cp);
+    PaperValues v;
+    if (cr.Has("distance_m")) {
+      cr.Use("distance_m");
+      const Params dp = MapToParams(node[e.key]["distance_m"], cpath + ".distance_m", ctx.src);
+      ParamReader dr(dp);
+      for (const ParamEntry& d : dp.entries) v.distance_m[d.key] = dr.Double(d.key, 0.0);
+      dr.Finish();
+    }
+    v.has_min_gap = cr.Has("min_gap_av_hv_m");
+    v.min_gap_av_hv_m = cr.Double("min_gap_av_hv_m", 0.0);
+    cr.Finish();
+    w->paper[e.key] = v;
+  }
+}
+
+WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
+  WorldSpec w;
+  const Params p = MapToParams(root, "", ctx.src);
+  ParamReader r(p);
+  w.name = r.String("name", std::filesystem::path(ctx.src.file).stem().string());
+  w.description = r.String("description", "");
+  w.dt_s = r.PositiveDouble("dt_s", w.dt_s);
+  r.Require("duration_s", "the simulated time in s");
+  w.duration_s = r.PositiveDouble("duration_s", 0.0);
+  const double steps = w.duration_s / w.dt_s;
+  if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
+    r.Fail("duration_s", "expected a whole multiple of dt_s = " + Num(w.dt_s) + ", got " +
+                             Num(w.duration_s));
+  }
+  w.seed = static_cast<std::uint64_t>(r.Int("seed", 0, 0));
+
+  r.Require("platoon", "a map with the AVs");
+  r.Use("platoon");
+  ReadPlatoon(root["platoon"], "platoon", ctx, &w);
+  for (const VehicleSpec& av : w.avs) {
+    if (av.v0_mps < w.limits.v_min_mps || av.v0_mps > w.limits.v_max_mps) {
+      throw ConfigError(MarkOf(root["platoon"], "platoon", ctx.src), "platoon",
+                        "expected initial AV speeds within [v_min_mps, v_max_mps] = [" +
+                            Num(w.limits.v_min_mps) + ", " + Num(w.limits.v_max_mps) +
+                            "], got " + Num(av.v0_mps));
+    }
+  }
+  r.Require("hv", "a map with the human-driven vehicle");
+  r.Use("hv");
+  ReadHv(root["hv"], "hv", ctx, &w);
+  r.Require("reference", "a map with the lead reference speed");
+  r.Use("reference");
+  ReadReference(root["reference"], "reference", ctx, &w);
+  r.Require("controller", "a map with the controller name and params");
+  r.Use("controller");
+  ReadController(root["controller"], "controller", ctx, &w);
+  if (r.Has("plant")) {
+    r.Use("plant");
+    const Params pp = MapToParams(root["plant"], "plant", ctx.src);
+    ParamReader pr(pp);
+    w.plant.type = pr.Choice("type", "kinematic", {"kinematic"});
+    pr.Finish();
+  }
+  w.output.dir = "results/" + w.name;
+  if (r.Has("output")) {
+    r.Use("output");
+    const Params op = MapToParams(root["output"], "output", ctx.src);
+    ParamReader orr(op);
+    w.output.dir = orr.String("dir", w.output.dir);
+    w.output.write_plan = orr.Bool("write_plan", false);
+    orr.Finish();
+  }
+  if (r.Has("paper")) {
+    r.Use("paper");
+    ReadPaper(root["paper"], "paper", ctx, &w);
+  }
+  r.Finish();
+  return w;
+}
+
+}  // namespace
+
+WorldSpec ParseWorld(const std::string& text, const std::string& display_name,
+                     const std::string& base_dir, const std::vector<std::string>& overrides) {
+  Ctx ctx;
+  ctx.src.file = display_name;
+  ctx.src.base_dir = base_dir;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(SourceMark{display_name, e.mark.line + 1, e.mark.column + 1}, "",
+                      "malformed YAML: " + e.msg);
+  }
+  if (root.IsNull()) {
+    throw ConfigError(SourceMark{display_name, 1, 1}, "",
+                      "expected a world (a YAML map), got an empty document");
+  }
+  for (const std::string& o : overrides) ApplyOverride(root, o, &ctx.src);
+  try {
+    WorldSpec w = Build(root, ctx);
+    w.source_file = display_name;
+    w.source_text = text;
+    w.overrides = overrides;
+    return w;
+  } catch (const YAML::Exception& e) {
+    // Any yaml-cpp error past parsing is a bug in the reader above; keep the position.
+    throw ConfigError(SourceMark{display_name, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+}
+
+WorldSpec LoadWorld(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ConfigError(SourceMark{path, 0, 0}, "",
+                      "cannot read the world file; expected a readable YAML file, got " +
+                          std::string(std::filesystem::exists(path) ? "an unreadable file"
+                                                                    : "no such file"));
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return ParseWorld(ss.str(), path, base.empty() ? "." : base, overrides);
+}
+
+}  // namespace mixsim

@@ -1,0 +1,85 @@
+// A world file, validated: immutable for the whole run (everything that changes
+// lives in SimState). Units are SI and spelled in the field names. The YAML keys
+// are spelled like the fields; docs/worlds.md documents each one.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "controllers/api/controller.h"
+#include "models/arx.h"
+#include "sim/reference.h"
+
+namespace mixsim {
+
+struct VehicleSpec {
+  double p0_m = 0.0;      // initial position of the reference point (front bumper)
+  double v0_mps = 0.0;    // initial speed
+  double length_m = 4.9;  // bumper to bumper; a gap below the front vehicle's length is a collision
+};
+
+struct DriverSpec {
+  std::string model = "arx";  // "arx": eq. (2) with the coefficients below
+  ArxCoefficients arx = ArxCoefficients::Paper();
+};
+
+struct ReferenceSpec {
+  std::string type = "steps";  // steps | csv | wltp
+  std::string file;            // csv and wltp: resolved path
+  double time_scale = 1.0;     // wltp: the cycle's time is divided by this
+  ReferenceProfile profile;
+};
+
+struct ControllerSpec {
+  std::string name;  // plugin name: loads mixsim_controller_<name>.so
+  Params params;     // handed to the plugin, which validates them
+  SourceMark name_mark;
+};
+
+struct PlantSpec {
+  std::string type = "kinematic";
+};
+
+struct OutputSpec {
+  std::string dir;          // default results/<world name>
+  bool write_plan = false;  // plan.csv: the controller's predicted positions each step
+};
+
+// Values reported in the paper for this world, printed next to ours.
+struct PaperValues {
+  std::map<std::string, double> distance_m;  // av1, av2, hv
+  double min_gap_av_hv_m = 0.0;
+  bool has_min_gap = false;
+};
+
+struct WorldSpec {
+  std::string source_file;  // as given on the command line
+  std::string source_text;  // the file's bytes (hashed into the manifest)
+  std::vector<std::string> overrides;  // --set assignments, in order
+  std::string name;
+  std::string description;
+
+  double dt_s = 0.1;
+  double duration_s = 0.0;
+  std::uint64_t seed = 0;
+
+  double delta_m = 10.0;  // minimum gap Δ between consecutive vehicles
+  VehicleLimits limits;
+  std::vector<VehicleSpec> avs;  // leader first
+  VehicleSpec hv;
+  DriverSpec driver;
+
+  ReferenceSpec reference;
+  ControllerSpec controller;
+  PlantSpec plant;
+  OutputSpec output;
+  std::map<std::string, PaperValues> paper;  // by controller name
+
+  std::int64_t Steps() const;
+  int NumAvs() const { return static_cast<int>(avs.size()); }
+  ControllerContext MakeControllerContext() const;
+};
+
+}  // namespace mixsim

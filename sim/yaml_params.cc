@@ -1,0 +1,138 @@
+#include "sim/yaml_params.h"
+
+#include <charconv>
+#include <vector>
+
+namespace mixsim {
+namespace {
+
+std::string ScalarText(const YAML::Node& n) { return n.Scalar(); }
+
+bool IsIndex(const std::string& s, size_t* out) {
+  if (s.empty()) return false;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+}  // namespace
+
+SourceMark MarkOf(const YAML::Node& node, const std::string& key_path, const YamlSource& src) {
+  for (const std::string& o : src.overridden) {
+    // A value set on the command line, or one inside a map set there.
+    if (key_path == o || key_path.rfind(o + ".", 0) == 0 || key_path.rfind(o + "[", 0) == 0) {
+      return SourceMark{"--set " + o, 0, 0};
+    }
+  }
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return SourceMark{src.file, 0, 0};
+  return SourceMark{src.file, m.line + 1, m.column + 1};
+}
+
+Params MapToParams(const YAML::Node& node, const std::string& key_path, const YamlSource& src) {
+  Params p;
+  p.key_path = key_path;
+  p.mark = MarkOf(node, key_path, src);
+  p.base_dir = src.base_dir;
+  if (!node.IsMap()) {
+    const char* got = node.IsSequence() ? "a list" : node.IsNull() ? "nothing" : "a scalar";
+    throw ConfigError(p.mark, key_path, std::string("expected a map, got ") + got);
+  }
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    ParamEntry e;
+    e.key = ScalarText(it->first);
+    const std::string path = key_path.empty() ? e.key : key_path + "." + e.key;
+    e.key_mark = MarkOf(it->first, path, src);
+    e.mark = MarkOf(it->second, path, src);
+    for (const ParamEntry& seen : p.entries) {
+      if (seen.key == e.key) {
+        throw ConfigError(e.key_mark, path,
+                          "duplicate key; expected each key once, first given at line " +
+                              std::to_string(seen.key_mark.line));
+      }
+    }
+    const YAML::Node& v = it->second;
+    if (v.IsScalar()) {
+      e.kind = ParamKind::kScalar;
+      e.values = {ScalarText(v)};
+    } else if (v.IsNull()) {
+      e.kind = ParamKind::kNull;
+    } else if (v.IsMap()) {
+      e.kind = ParamKind::kMap;
+    } else {  // sequence
+      e.kind = ParamKind::kList;
+      for (const YAML::Node& item : v) {
+        if (!item.IsScalar()) {
+          e.kind = ParamKind::kMap;  // a list of maps: the caller reads it
+          e.values.clear();
+          break;
+        }
+        e.values.push_back(ScalarText(item));
+      }
+    }
+    p.entries.push_back(std::move(e));
+  }
+  return p;
+}
+
+void ApplyOverride(YAML::Node root, const std::string& assignment, YamlSource* src) {
+  const SourceMark mark{"--set " + assignment, 0, 0};
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError(mark, "", "expected key.path=value, got '" + assignment + "'");
+  }
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(mark, path, "expected a YAML value, got '" + text + "' (" + e.msg + ")");
+  }
+  // yaml-cpp nodes are handles: walk with copies that refer into the same tree.
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node cur = chain.back();
+    size_t index = 0;
+    if (cur.IsSequence() && IsIndex(parts[i], &index)) {
+      if (index >= cur.size()) {
+        throw ConfigError(mark, path, "expected an index below " + std::to_string(cur.size()) +
+                                          ", got " + parts[i]);
+      }
+      chain.push_back(cur[index]);
+    } else {
+      if (!cur[parts[i]]) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(cur[parts[i]]);
+    }
+  }
+  YAML::Node parent = chain.back();
+  size_t index = 0;
+  if (parent.IsSequence() && IsIndex(parts.back(), &index)) {
+    if (index >= parent.size()) {
+      throw ConfigError(mark, path, "expected an index below " + std::to_string(parent.size()) +
+                                        ", got " + parts.back());
+    }
+    parent[index] = value;
+  } else {
+    parent[parts.back()] = value;
+  }
+  // Recorded as the loader spells key paths: numeric parts as [i].
+  std::string spelled;
+  for (const std::string& part : parts) {
+    size_t i = 0;
+    if (IsIndex(part, &i) && !spelled.empty()) {
+      spelled += "[" + part + "]";
+    } else {
+      spelled += (spelled.empty() ? "" : ".") + part;
+    }
+  }
+  src->overridden.insert(spelled);
+}
+
+}  // namespace mixsim
