@@ -62,7 +62,10 @@ const ParamEntry* ParamReader::FindConst(std::string_view key) const {
   return nullptr;
 }
 
-bool ParamReader::Has(std::string_view key) const { return FindConst(key) != nullptr; }
+bool ParamReader::Has(std::string_view key) const {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+  return FindConst(key) != nullptr;
+}
 
 void ParamReader::Use(std::string_view key) { Find(key); }
 
@@ -73,7 +76,7 @@ void ParamReader::Require(std::string_view key, std::string_view what) const {
 }
 
 std::string ParamReader::KeyPath(std::string_view key) const {
-  return params_.key_path + "." + std::string(key);
+  return params_.key_path.empty() ? std::string(key) : params_.key_path + "." + std::string(key);
 }
 
 void ParamReader::Fail(std::string_view key, std::string_view what) const {

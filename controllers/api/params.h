@@ -79,7 +79,8 @@ class ParamReader {
 
   const Params& params_;
   std::vector<bool> used_;
-  std::vector<std::string> known_;  // every key an accessor asked for, in order
+  // Every key an accessor (or Has) asked for, in order, for the unknown-key message.
+  mutable std::vector<std::string> known_;
 };
 
 }  // namespace mixsim

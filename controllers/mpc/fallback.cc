@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/mpc/qp.h"
+
 namespace mixsim {
 namespace {
 
@@ -53,28 +55,42 @@ std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcCon
                                       const Observation& obs) {
   const int na = ctx.num_avs;
   const VehicleLimits& lim = ctx.limits;
-  std::vector<double> a(na, 0.0);
+  const std::vector<double>& v = obs.av_v_mps;
+  std::vector<double> a(na, 0.0), lo(na), hi(na);
+  for (int n = 0; n < na; ++n) {
+    lo[n] = ClampToLimits(lim, ctx.dt_s, v[n], -kQpInf);
+    hi[n] = ClampToLimits(lim, ctx.dt_s, v[n], kQpInf);
+  }
   const double hv_gap = obs.av_p_m[na - 1] - obs.hv_p_m;
   const bool hv_close = hv_gap < ctx.delta_m + kHvCloseHeadway_s * std::max(0.0, obs.hv_v_mps);
 
-  const double v_ref = obs.v_ref_mps.empty() ? obs.av_v_mps[0] : obs.v_ref_mps[0];
-  double lead = kRefGain * (v_ref - obs.av_v_mps[0]);
-  if (hv_close) lead = std::max(lead, -cfg.fallback_brake_mps2);
-  a[0] = ClampToLimits(lim, ctx.dt_s, obs.av_v_mps[0], lead);
-
+  const double v_ref = obs.v_ref_mps.empty() ? v[0] : obs.v_ref_mps[0];
+  a[0] = kRefGain * (v_ref - v[0]);
+  if (hv_close) a[0] = std::max(a[0], -cfg.fallback_brake_mps2);
   for (int n = 1; n < na; ++n) {
     const double gap = obs.av_p_m[n - 1] - obs.av_p_m[n];
-    const double dv = obs.av_v_mps[n - 1] - obs.av_v_mps[n];
-    const double desired = ctx.delta_m + cfg.fallback_time_gap_s * obs.av_v_mps[n];
-    double an = kGapGain * (gap - desired) + kSpeedGain * dv;
-    // Closing at speed c with d = gap - Delta left: braking c^2 / (2 d) harder than
-    // the AV in front stops the closing before the gap reaches Delta.
-    const double closing = -dv;
-    if (closing > 0.0) {
-      const double room = std::max(gap - ctx.delta_m, 1e-3);
-      an = std::min(an, a[n - 1] - closing * closing / (2.0 * room));
+    const double desired = ctx.delta_m + cfg.fallback_time_gap_s * v[n];
+    a[n] = kGapGain * (gap - desired) + kSpeedGain * (v[n - 1] - v[n]);
+  }
+  for (int n = 0; n < na; ++n) a[n] = std::clamp(a[n], lo[n], hi[n]);
+
+  // Keep the AV-AV gaps >= Delta: an AV closing on the one in front at speed c with
+  // d = gap - Delta left stops closing in time if it brakes c^2 / (2 d) harder than
+  // the one in front. The follower brakes first; when its limit is not enough the
+  // one in front speeds up, which can in turn close its own gap, hence the sweeps.
+  for (int sweep = 0; sweep < na; ++sweep) {
+    bool changed = false;
+    for (int n = na - 1; n >= 1; --n) {
+      const double closing = v[n] - v[n - 1];
+      if (closing <= 0.0) continue;
+      const double room = std::max(obs.av_p_m[n - 1] - obs.av_p_m[n] - ctx.delta_m, 1e-3);
+      const double need = closing * closing / (2.0 * room);
+      if (a[n - 1] - a[n] >= need - 1e-12) continue;
+      a[n] = std::max(lo[n], a[n - 1] - need);
+      if (a[n - 1] - a[n] < need) a[n - 1] = std::min(hi[n - 1], a[n] + need);
+      changed = true;
     }
-    a[n] = ClampToLimits(lim, ctx.dt_s, obs.av_v_mps[n], an);
+    if (!changed) break;
   }
   return a;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "controllers/mpc/fallback.h"
+#include "controllers/mpc/feasibility.h"
 
 namespace mixsim {
 namespace {
@@ -70,6 +71,7 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
       return;
     }
     StepUnchecked(obs, hv, cmd, diag);
+    for (double& a : cmd->av_a_mps2) a = std::clamp(a, ctx_.limits.a_min_mps2, ctx_.limits.a_max_mps2);
   } catch (const std::exception& e) {
     diag->status = SolveStatus::kFailed;
     diag->fallback_used = true;
@@ -80,6 +82,14 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
 void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, Command* cmd,
                                Diagnostics* diag) {
   const int nz = qp_.num_free();
+  std::string why;
+  if (CertainlyInfeasible(ctx_, cfg_, obs, &why)) {
+    if (cfg_.warm_start && !iterate_.empty()) ShiftIterate(solver_structure(), &iterate_);
+    diag->status = SolveStatus::kInfeasible;
+    diag->message = why;
+    ApplyFallback(obs, cmd, diag);
+    return;
+  }
   qp_.Update(obs, hv, &full_data_);
   const QpData* data = &full_data_;
   if (condensed_) {
@@ -87,11 +97,10 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
     data = &condensed_data_;
   }
 
-  const QpStructure& solved = condensed_ ? condensed_->structure() : qp_.structure();
   QpIterate cold;
-  const QpIterate* start = nullptr;
+  QpIterate* start = nullptr;
   if (cfg_.warm_start && !iterate_.empty()) {
-    ShiftIterate(solved, &iterate_);
+    ShiftIterate(solver_structure(), &iterate_);
     start = &iterate_;
   } else if (!condensed_) {
     cold.x.assign(qp_.structure().num_vars, 0.0);
@@ -99,7 +108,7 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   }
   // Full space: the states of the start come from its accelerations, so the start
   // satisfies the equalities of this step's measured state exactly.
-  if (!condensed_ && start) qp_.Rollout(obs, hv, const_cast<std::vector<double>*>(&start->x));
+  if (!condensed_ && start) qp_.Rollout(obs, hv, &start->x);
 
   solver_->Solve(*data, start, &result_);
   diag->status = result_.status;
@@ -111,7 +120,7 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
     return;
   }
   std::copy(result_.iterate.x.begin(), result_.iterate.x.begin() + nz, x_full_.begin());
-  AcceptSolution(obs, hv, x_full_);
+  AcceptSolution(obs, hv);
   std::swap(iterate_, result_.iterate);
 
   const int n = cfg_.horizon_steps;
@@ -124,12 +133,10 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
 }
 
-void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv,
-                                const std::vector<double>& x_in) {
+void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) {
   const int n = cfg_.horizon_steps, na = ctx_.num_avs;
   const VehicleLimits& lim = ctx_.limits;
   std::vector<double>& x = x_full_;
-  if (&x != &x_in) x = x_in;
   // Ipopt may sit a hair outside a bound (bound_relax_factor); clamp, then
   // recompute the states so the plan satisfies (9) exactly.
   for (int av = 0; av < na; ++av) {

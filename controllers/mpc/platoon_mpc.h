@@ -48,9 +48,13 @@ class PlatoonMpc {
 
  private:
   void StepUnchecked(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
-  void AcceptSolution(const Observation& obs, const HvCorrection& hv, const std::vector<double>& x);
+  // Builds plan_ from the accelerations in x_full_.
+  void AcceptSolution(const Observation& obs, const HvCorrection& hv);
   void ApplyFallback(const Observation& obs, Command* cmd, Diagnostics* diag);
   bool ObservationUsable(const Observation& obs, std::string* why) const;
+  const QpStructure& solver_structure() const {
+    return condensed_ ? condensed_->structure() : qp_.structure();
+  }
 
   ControllerContext ctx_;
   MpcConfig cfg_;
@@ -61,7 +65,7 @@ class PlatoonMpc {
   QpData full_data_, condensed_data_;
   QpIterate iterate_;  // last accepted primal-dual point, shifted each step
   QpResult result_;
-  std::vector<double> x_full_;
+  std::vector<double> x_full_;  // full-space point of the accepted solve
   MpcPlan plan_;
   bool has_plan_ = false;
   int plan_age_ = 0;

@@ -1,0 +1,153 @@
+// The mixsim executable as a user runs it: exit codes, messages, and that a failed
+// run leaves no output behind.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result Mixsim(const std::string& args) {
+  const std::string cmd = std::string(MIXSIM_BIN_DIR) + "/mixsim " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("mixsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  std::string World(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // Whatever is left in the test directory besides the files the test wrote itself.
+  std::vector<std::string> Leftovers() {
+    std::vector<std::string> v;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      if (e.path().extension() != ".yaml") v.push_back(e.path().filename().string());
+    }
+    return v;
+  }
+  fs::path dir_;
+};
+
+constexpr const char* kAccWorld = R"(dt_s: 0.1
+duration_s: 5
+platoon:
+  avs: [{p0_m: 0, v0_mps: 10}, {p0_m: -15, v0_mps: 10}]
+hv: {p0_m: -30, v0_mps: 10}
+reference: {type: steps, initial_mps: 10}
+controller: {name: acc}
+)";
+
+TEST_F(Cli, RunWritesEveryFileAndATable) {
+  const std::string w = World("w.yaml", kAccWorld);
+  const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"trajectory.csv", "timing.csv", "metrics.json", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  }
+  EXPECT_NE(r.out.find("min gap AV-HV [m]"), std::string::npos) << r.out;
+  EXPECT_EQ(Leftovers(), std::vector<std::string>{"out"});  // no temporary directory left
+}
+
+TEST_F(Cli, BadWorldExitsTwoWithOneLineAndNoOutput) {
+  const std::string w = World("bad.yaml", std::string(kAccWorld) + "dt: 1\n");
+  const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, w + ":8:1: dt: unknown key; expected one of name, description, dt_s, "
+                       "duration_s, seed, platoon, hv, reference, controller, plant, output, "
+                       "paper, got 'dt'\n");
+  EXPECT_TRUE(Leftovers().empty());
+}
+
+TEST_F(Cli, BadControllerParameterExitsTwoWithNoOutput) {
+  std::string text = kAccWorld;
+  text.replace(text.find("{name: acc}"), 11, "{name: acc, params: {k_ref: 0}}");
+  const std::string w = World("w.yaml", text);
+  const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, w + ":7:41: controller.params.k_ref: expected a number > 0, got 0\n");
+  EXPECT_TRUE(Leftovers().empty());
+}
+
+TEST_F(Cli, MissingPluginNamesThePathsTried) {
+  std::string text = kAccWorld;
+  text.replace(text.find("{name: acc}"), 11, "{name: nosuch}");
+  const std::string w = World("w.yaml", text);
+  const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out.rfind(w + ":7:20: controller.name: controller plugin 'nosuch': not found; tried ", 0), 0u)
+      << r.out;
+  EXPECT_NE(r.out.find("mixsim_controller_nosuch.so"), std::string::npos);
+  EXPECT_TRUE(Leftovers().empty());
+}
+
+TEST_F(Cli, ExistingOutputNeedsForce) {
+  const std::string w = World("w.yaml", kAccWorld);
+  const std::string out = (dir_ / "out").string();
+  ASSERT_EQ(Mixsim("run " + w + " --out " + out + " --quiet").code, 0);
+  const Result again = Mixsim("run " + w + " --out " + out);
+  EXPECT_EQ(again.code, 2);
+  EXPECT_EQ(again.out, out + ": output directory exists; expected a new directory, got an existing "
+                             "one (pass --force to replace it)\n");
+  EXPECT_EQ(Mixsim("run " + w + " --out " + out + " --force --quiet").code, 0);
+  EXPECT_EQ(Leftovers(), std::vector<std::string>{"out"});
+}
+
+TEST_F(Cli, ValidateChecksWithoutRunning) {
+  const std::string w = World("w.yaml", kAccWorld);
+  const Result r = Mixsim("validate " + w);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, w + ": ok (2 AVs + HV, 50 steps of 0.1 s, controller acc 1.0.0, plant kinematic)\n");
+  EXPECT_EQ(Mixsim("validate " + w + " --set duration_s=0").code, 2);
+  EXPECT_TRUE(Leftovers().empty());
+}
+
+TEST_F(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(Mixsim("").code, 2);
+  EXPECT_EQ(Mixsim("frobnicate").code, 2);
+  EXPECT_EQ(Mixsim("--help").code, 0);
+}
+
+TEST_F(Cli, SameWorldGivesByteIdenticalFiles) {
+  const std::string w = World("w.yaml", kAccWorld);
+  ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "a").string()).code, 0);
+  ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "b").string()).code, 0);
+  auto read = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  for (const char* f : {"trajectory.csv", "manifest.json"}) {
+    EXPECT_EQ(read(dir_ / "a" / f), read(dir_ / "b" / f)) << f;
+  }
+}
+
+}  // namespace

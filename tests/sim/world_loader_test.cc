@@ -1,0 +1,172 @@
+#include "sim/world_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace mixsim {
+namespace {
+
+// A small valid world; each error test changes one line of it.
+constexpr const char* kWorld = R"(name: tiny
+dt_s: 0.1
+duration_s: 2
+platoon:
+  delta_m: 10
+  limits: {v_min_mps: 0, v_max_mps: 30, a_min_mps2: -3, a_max_mps2: 2}
+  avs:
+    - {p0_m: 0, v0_mps: 5}
+    - {p0_m: -12, v0_mps: 5}
+hv: {p0_m: -24, v0_mps: 5}
+reference:
+  type: steps
+  initial_mps: 10
+  steps:
+    - {t_s: 1, v_mps: 5}
+controller:
+  name: acc
+  params: {time_gap_s: 1.5}
+)";
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    ParseWorld(text, "w.yaml", ".", sets);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(WorldLoader, ReadsAValidWorld) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  EXPECT_EQ(w.name, "tiny");
+  EXPECT_EQ(w.Steps(), 20);
+  ASSERT_EQ(w.NumAvs(), 2);
+  EXPECT_DOUBLE_EQ(w.avs[1].p0_m, -12.0);
+  EXPECT_DOUBLE_EQ(w.hv.p0_m, -24.0);
+  EXPECT_DOUBLE_EQ(w.limits.a_max_mps2, 2.0);
+  EXPECT_DOUBLE_EQ(w.reference.profile.At(0.5), 10.0);
+  EXPECT_DOUBLE_EQ(w.reference.profile.At(1.0), 5.0);
+  EXPECT_EQ(w.controller.name, "acc");
+  ASSERT_EQ(w.controller.params.entries.size(), 1u);
+  EXPECT_EQ(w.controller.params.entries[0].key, "time_gap_s");
+  EXPECT_EQ(w.output.dir, "results/tiny");
+}
+
+TEST(WorldLoader, CountAndSpacingBuildThePlatoon) {
+  const std::string t = Replace(kWorld, R"(  avs:
+    - {p0_m: 0, v0_mps: 5}
+    - {p0_m: -12, v0_mps: 5})",
+                                "  count: 4\n  spacing_m: 15\n  v0_mps: 5");
+  const WorldSpec w = ParseWorld(Replace(t, "p0_m: -24", "p0_m: -60"), "w.yaml", ".");
+  ASSERT_EQ(w.NumAvs(), 4);
+  EXPECT_DOUBLE_EQ(w.avs[3].p0_m, -45.0);
+}
+
+TEST(WorldLoader, UnknownKey) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\nhorizon: 3")),
+            "w.yaml:3:1: horizon: unknown key; expected one of name, description, dt_s, "
+            "duration_s, seed, platoon, hv, reference, controller, plant, output, paper, got "
+            "'horizon'");
+}
+
+TEST(WorldLoader, WrongType) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: fast")),
+            "w.yaml:2:7: dt_s: expected a number > 0, got 'fast'");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "hv: {p0_m: -24, v0_mps: 5}", "hv: [1, 2]")),
+            "w.yaml:10:5: hv: expected a map, got a list");
+}
+
+TEST(WorldLoader, OutOfRange) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0")),
+            "w.yaml:2:7: dt_s: expected a number > 0, got 0");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "a_min_mps2: -3, a_max_mps2: 2", "a_min_mps2: 0, a_max_mps2: 0")),
+            "w.yaml:6:53: platoon.limits.a_min_mps2: expected a_min_mps2 < a_max_mps2 = 0, got 0");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2", "duration_s: 2.05")),
+            "w.yaml:3:13: duration_s: expected a whole multiple of dt_s = 0.1, got 2.05");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "{p0_m: -12, v0_mps: 5}", "{p0_m: 3, v0_mps: 5}")),
+            "w.yaml:9:14: platoon.avs[1].p0_m: expected a position behind the AV ahead (< 0), got 3");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "{t_s: 1, v_mps: 5}", "{t_s: 1, v_mps: -5}")),
+            "w.yaml:15:23: reference.steps[0].v_mps: expected a number >= 0, got -5");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "p0_m: -24", "p0_m: -5")),
+            "w.yaml:10:12: hv.p0_m: expected a position behind the last AV (< -12), got -5");
+}
+
+TEST(WorldLoader, DuplicateKey) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\ndt_s: 0.2")),
+            "w.yaml:3:1: dt_s: duplicate key; expected each key once, first given at line 2");
+}
+
+TEST(WorldLoader, MissingKey) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2\n", "")),
+            "w.yaml:1:1: duration_s: missing key; expected the simulated time in s");
+}
+
+TEST(WorldLoader, MalformedYaml) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: [0.1")),
+            "w.yaml:3:11: malformed YAML: end of sequence flow not found");
+}
+
+TEST(WorldLoader, BadPluginName) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "name: acc", "name: ../evil")),
+            "w.yaml:17:9: controller.name: expected a plugin name of lower-case letters, digits "
+            "and _, got '../evil'");
+}
+
+TEST(WorldLoader, MissingFiles) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "type: steps", "type: csv\n  file: nope.csv")),
+            "nope.csv: cannot open file");
+  try {
+    LoadWorld("/nonexistent/world.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/world.yaml: cannot read the world file; expected a readable YAML "
+                 "file, got no such file");
+  }
+}
+
+TEST(WorldLoader, MalformedCsvProfileReportsItsLine) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "mixsim_world_loader_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "p.csv") << "t_s,v_mps\n0,1\n1,x\n";
+  const std::string t = Replace(kWorld, "type: steps", "type: csv\n  file: p.csv");
+  try {
+    ParseWorld(Replace(t, "  initial_mps: 10\n  steps:\n    - {t_s: 1, v_mps: 5}\n", ""),
+               "w.yaml", dir.string());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "p.csv").string() + ":3:3: expected a number, got 'x'");
+  }
+}
+
+TEST(WorldLoader, OverridesApplyAndAreNamedInErrors) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".",
+                                 {"duration_s=5", "platoon.avs.1.v0_mps=6",
+                                  "controller.params.time_gap_s=2"});
+  EXPECT_EQ(w.Steps(), 50);
+  EXPECT_DOUBLE_EQ(w.avs[1].v0_mps, 6.0);
+  EXPECT_EQ(w.controller.params.entries[0].values[0], "2");
+  EXPECT_EQ(ErrorOf(kWorld, {"dt_s=-1"}),
+            "--set dt_s: dt_s: expected a number > 0, got -1");
+  EXPECT_EQ(ErrorOf(kWorld, {"dt_s"}), "--set dt_s: expected key.path=value, got 'dt_s'");
+  EXPECT_EQ(ErrorOf(kWorld, {"platoon.avs.7.p0_m=1"}),
+            "--set platoon.avs.7.p0_m=1: platoon.avs.7.p0_m: expected an index below 2, got 7");
+}
+
+TEST(WorldLoader, BundledWorldsAreValid) {
+  for (const char* name : {"emergency_braking", "wltp", "realtime_braking"}) {
+    const std::string path = std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";
+    EXPECT_NO_THROW(LoadWorld(path)) << path;
+  }
+}
+
+}  // namespace
+}  // namespace mixsim
