@@ -53,44 +53,59 @@ bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const
 
 std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcConfig& cfg,
                                       const Observation& obs) {
-  const int na = ctx.num_avs;
-  const VehicleLimits& lim = ctx.limits;
+  const int na = ctx.num_avs, last = na - 1;
   const std::vector<double>& v = obs.av_v_mps;
-  std::vector<double> a(na, 0.0), lo(na), hi(na);
+  const std::vector<double>& p = obs.av_p_m;
+  std::vector<double> a(na), lo(na), hi(na), floor(na);
   for (int n = 0; n < na; ++n) {
-    lo[n] = ClampToLimits(lim, ctx.dt_s, v[n], -kQpInf);
-    hi[n] = ClampToLimits(lim, ctx.dt_s, v[n], kQpInf);
+    lo[n] = ClampToLimits(ctx.limits, ctx.dt_s, v[n], -kQpInf);
+    hi[n] = ClampToLimits(ctx.limits, ctx.dt_s, v[n], kQpInf);
+    floor[n] = lo[n];
   }
-  const double hv_gap = obs.av_p_m[na - 1] - obs.hv_p_m;
-  const bool hv_close = hv_gap < ctx.delta_m + kHvCloseHeadway_s * std::max(0.0, obs.hv_v_mps);
+  // Braking c^2 / (2 d) harder than the vehicle in front stops a closing speed c
+  // within the d = gap - Delta that is left.
+  auto needed = [&ctx](double closing, double gap) {
+    if (closing <= 0.0) return -kQpInf;
+    return closing * closing / (2.0 * std::max(gap - ctx.delta_m, 1e-3));
+  };
 
+  // Nominal: the leader tracks the reference, softly with the HV close behind;
+  // followers copy the acceleration in front (the platoon shares its commands) and
+  // correct towards a constant time gap.
+  const double hv_gap = p[last] - obs.hv_p_m;
+  const bool hv_close = hv_gap < ctx.delta_m + kHvCloseHeadway_s * std::max(0.0, obs.hv_v_mps);
   const double v_ref = obs.v_ref_mps.empty() ? v[0] : obs.v_ref_mps[0];
   a[0] = kRefGain * (v_ref - v[0]);
   if (hv_close) a[0] = std::max(a[0], -cfg.fallback_brake_mps2);
+  a[0] = std::clamp(a[0], lo[0], hi[0]);
   for (int n = 1; n < na; ++n) {
-    const double gap = obs.av_p_m[n - 1] - obs.av_p_m[n];
     const double desired = ctx.delta_m + cfg.fallback_time_gap_s * v[n];
-    a[n] = kGapGain * (gap - desired) + kSpeedGain * (v[n - 1] - v[n]);
+    a[n] = a[n - 1] + kGapGain * (p[n - 1] - p[n] - desired) + kSpeedGain * (v[n - 1] - v[n]);
+    a[n] = std::clamp(a[n], lo[n], hi[n]);
   }
-  for (int n = 0; n < na; ++n) a[n] = std::clamp(a[n], lo[n], hi[n]);
-
-  // Keep the AV-AV gaps >= Delta: an AV closing on the one in front at speed c with
-  // d = gap - Delta left stops closing in time if it brakes c^2 / (2 d) harder than
-  // the one in front. The follower brakes first; when its limit is not enough the
-  // one in front speeds up, which can in turn close its own gap, hence the sweeps.
-  for (int sweep = 0; sweep < na; ++sweep) {
-    bool changed = false;
-    for (int n = na - 1; n >= 1; --n) {
-      const double closing = v[n] - v[n - 1];
-      if (closing <= 0.0) continue;
-      const double room = std::max(obs.av_p_m[n - 1] - obs.av_p_m[n] - ctx.delta_m, 1e-3);
-      const double need = closing * closing / (2.0 * room);
-      if (a[n - 1] - a[n] >= need - 1e-12) continue;
-      a[n] = std::max(lo[n], a[n - 1] - need);
-      if (a[n - 1] - a[n] < need) a[n - 1] = std::min(hi[n - 1], a[n] + need);
-      changed = true;
+  // A closing HV (assumed to hold its speed) sets a floor under the last AV.
+  const double push = needed(obs.hv_v_mps - v[last], hv_gap);
+  if (push > floor[last]) {
+    floor[last] = std::min(hi[last], push);
+    a[last] = std::max(a[last], floor[last]);
+  }
+  // AV-AV gaps: a follower above its floor brakes; a follower on its floor makes
+  // the one in front speed up (and puts that one on a floor in turn); what still
+  // remains makes the follower brake anyway, because (17f) is the hard constraint.
+  for (int n = 1; n < na; ++n) {
+    const double need = needed(v[n] - v[n - 1], p[n - 1] - p[n]);
+    if (a[n - 1] - a[n] < need) a[n] = std::max(floor[n], a[n - 1] - need);
+  }
+  for (int n = last; n >= 1; --n) {
+    const double need = needed(v[n] - v[n - 1], p[n - 1] - p[n]);
+    if (a[n - 1] - a[n] < need) {
+      a[n - 1] = std::min(hi[n - 1], a[n] + need);
+      floor[n - 1] = std::max(floor[n - 1], a[n - 1]);
     }
-    if (!changed) break;
+  }
+  for (int n = 1; n < na; ++n) {
+    const double need = needed(v[n] - v[n - 1], p[n - 1] - p[n]);
+    if (a[n - 1] - a[n] < need) a[n] = std::max(lo[n], a[n - 1] - need);
   }
   return a;
 }

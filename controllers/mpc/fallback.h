@@ -4,9 +4,10 @@
 //      has steps left and still keeps the AV-AV gaps and speed limits from the
 //      measured state: it was planned with the HV in view.
 //   2. Otherwise a gap-keeping law: the leader tracks the reference, followers keep
-//      a constant time gap and never close below Delta. With the HV close behind,
-//      the leader brakes at most fallback_brake_mps2, because full braking in front
-//      of a human is how rear-end collisions happen.
+//      a constant time gap and stop closing before the gap reaches Delta. With the
+//      HV close behind, the leader brakes at most fallback_brake_mps2, and a closing
+//      HV makes the platoon speed up rather than be hit: full braking in front of a
+//      human is how rear-end collisions happen.
 #pragma once
 
 #include <vector>

@@ -39,7 +39,7 @@ struct MpcConfig {
   std::array<double, 4> arx_c = ArxCoefficients::Paper().c;
   std::array<double, 4> arx_b = ArxCoefficients::Paper().b;
   // Fallback gap-keeping law (fallback.h), used when a solve fails.
-  double fallback_time_gap_s = 0.2;
+  double fallback_time_gap_s = 0.1;
   // Strongest braking the fallback gives the leader while the HV is close behind.
   double fallback_brake_mps2 = 2.0;
 
