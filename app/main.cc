@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim/comparison.h"
 #include "sim/output.h"
 #include "sim/runner.h"
 #include "sim/world_loader.h"
@@ -73,6 +74,48 @@ int Run(const CommonArgs& a, std::string out_dir, bool force, bool quiet) {
   return 0;
 }
 
+int Compare(const CommonArgs& a, const std::string& controllers_csv, std::string out_dir,
+            bool force, bool quiet) {
+  const WorldSpec world = LoadWorld(a.world, a.sets);
+  std::vector<std::string> names;
+  for (size_t start = 0; start <= controllers_csv.size();) {
+    const size_t comma = controllers_csv.find(',', start);
+    const std::string n = controllers_csv.substr(start, comma - start);
+    if (!n.empty()) names.push_back(n);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (names.empty()) {
+    throw ConfigError(SourceMark{"--controllers", 0, 0}, "",
+                      "expected a comma-separated list of controllers, got '" + controllers_csv + "'");
+  }
+  if (out_dir.empty()) out_dir = world.output.dir + "_compare";
+  OutputDirectory out(out_dir, force);
+  // Load every controller first, so a bad name or parameter fails before any run.
+  std::vector<WorldSpec> worlds;
+  for (const std::string& n : names) {
+    worlds.push_back(world.WithController(n));
+    LoadController(worlds.back(), PluginSearchPath(a.plugin_dirs));
+  }
+  std::vector<ComparisonEntry> entries;
+  for (size_t i = 0; i < names.size(); ++i) {
+    RunResult result;
+    {
+      ProgressBar bar;
+      result = RunWorld(worlds[i], PluginSearchPath(a.plugin_dirs), [&](double f) { bar(f); });
+    }
+    for (const auto& [file, content] : result.files) out.Write(names[i] + "/" + file, content);
+    if (!quiet) std::cout << MetricsTable(worlds[i], result.metrics) << "\n";
+    entries.push_back({names[i], result.metrics});
+  }
+  out.Write("comparison.json", ComparisonJson(world, entries));
+  const std::string report = ComparisonMarkdown(world, entries);
+  out.Write("report.md", report);
+  out.Commit();
+  if (!quiet) std::cout << report << "\nresults in " << out_dir << "/\n";
+  return 0;
+}
+
 int Validate(const CommonArgs& a) {
   const WorldSpec world = LoadWorld(a.world, a.sets);
   // Creating the controller validates its parameters too.
@@ -97,6 +140,16 @@ int Main(int argc, char** argv) {
   run->add_flag("--force", force, "Replace an existing output directory");
   run->add_flag("--quiet", quiet, "Do not print the metrics table");
 
+  CommonArgs cmp_args;
+  std::string controllers = "nominal_mpc,gp_mpc";
+  CLI::App* compare = app.add_subcommand("compare", "Run a world with several controllers and compare them");
+  AddCommon(compare, &cmp_args);
+  compare->add_option("--controllers", controllers, "Comma-separated controller names")
+      ->capture_default_str();
+  compare->add_option("--out", out_dir, "Output directory (default: <output.dir>_compare)");
+  compare->add_flag("--force", force, "Replace an existing output directory");
+  compare->add_flag("--quiet", quiet, "Do not print the tables");
+
   CommonArgs val_args;
   CLI::App* validate = app.add_subcommand("validate", "Check a world file without running it");
   AddCommon(validate, &val_args);
@@ -116,6 +169,7 @@ int Main(int argc, char** argv) {
   try {
     if (*run) return Run(run_args, out_dir, force, quiet);
     if (*validate) return Validate(val_args);
+    if (*compare) return Compare(cmp_args, controllers, out_dir, force, quiet);
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;

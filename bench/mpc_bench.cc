@@ -110,8 +110,8 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
     if (diag.fallback_used) ++r.fallbacks;
     r.max_slack_m = std::max(r.max_slack_m, diag.slack_max_m);
     if (g_trace) {
-      std::fprintf(stderr, "t=%.1f st=%s it=%d slack=%.3f a=", t, ToString(diag.status), diag.iterations,
-                   diag.slack_max_m);
+      std::fprintf(stderr, "t=%.1f ms=%.3f st=%s it=%d slack=%.3f a=", t, times_ms.back(), ToString(diag.status),
+                   diag.iterations, diag.slack_max_m);
       for (double x : cmd.av_a_mps2) std::fprintf(stderr, "%.3f ", x);
       std::fprintf(stderr, "v=");
       for (double x : v) std::fprintf(stderr, "%.2f ", x);

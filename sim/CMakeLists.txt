@@ -18,6 +18,7 @@ add_library(mixsim_sim STATIC
   output.cc
   sha256.cc
   runner.cc
+  comparison.cc
 )
 add_dependencies(mixsim_sim mixsim_git_revision)
 target_include_directories(mixsim_sim PRIVATE ${CMAKE_BINARY_DIR}/generated)

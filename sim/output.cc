@@ -246,6 +246,7 @@ OutputDirectory::~OutputDirectory() {
 
 void OutputDirectory::Write(const std::string& name, const std::string& content) {
   const fs::path path = fs::path(tmp_) / name;
+  fs::create_directories(path.parent_path());
   std::ofstream out(path, std::ios::binary);
   out.write(content.data(), static_cast<std::streamsize>(content.size()));
   out.close();

@@ -23,7 +23,17 @@ ControllerPlugin::~ControllerPlugin() {
 
 std::unique_ptr<Controller> ControllerPlugin::Create(const ControllerContext& ctx,
                                                      const Params& params) const {
-  return descriptor_->create(ctx, params);
+  // Rethrow as exceptions made here: an exception object created inside the plugin
+  // has its vtable in the plugin, and using it after the library is unloaded (as
+  // happens while the stack unwinds past the last owner) would crash.
+  try {
+    return descriptor_->create(ctx, params);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()));
+  } catch (const std::exception& e) {
+    throw PluginError("controller plugin '" + std::string(descriptor_->name) +
+                      "': creating the controller failed: " + e.what());
+  }
 }
 
 std::shared_ptr<ControllerPlugin> ControllerPlugin::Load(const std::string& name,

@@ -195,7 +195,28 @@ void ReadController(const YAML::Node& node, const std::string& path, const Ctx& 
     w->controller.params.mark = p.mark;
     w->controller.params.base_dir = ctx.src.base_dir;
   }
+  if (r.Has("extra_params")) {
+    r.Use("extra_params");
+    const std::string epath = path + ".extra_params";
+    const Params ep = MapToParams(node["extra_params"], epath, ctx.src);
+    for (const ParamEntry& e : ep.entries) {
+      Params extra = MapToParams(node["extra_params"][e.key], epath + "." + e.key, ctx.src);
+      for (auto it = extra.entries.begin(); it != extra.entries.end(); ++it) {
+        if (it->key != "inherit_params") continue;
+        ParamReader ir(extra);
+        if (!ir.Bool("inherit_params", true)) w->controller.no_inherit.insert(e.key);
+        extra.entries.erase(it);
+        break;
+      }
+      // Messages about these values name the key where the plugin reads them.
+      extra.key_path = path + ".params";
+      w->controller.extra_params[e.key] = std::move(extra);
+    }
+  }
   r.Finish();
+  if (w->controller.extra_params.count(n)) {
+    w->controller = w->WithController(n).controller;
+  }
 }
 
 void ReadPaper(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {

@@ -6,6 +6,26 @@ namespace mixsim {
 
 std::int64_t WorldSpec::Steps() const { return std::llround(duration_s / dt_s); }
 
+WorldSpec WorldSpec::WithController(const std::string& name) const {
+  WorldSpec w = *this;
+  w.controller.name = name;
+  const auto it = controller.extra_params.find(name);
+  if (controller.no_inherit.count(name)) w.controller.params.entries.clear();
+  if (it != controller.extra_params.end()) {
+    for (const ParamEntry& e : it->second.entries) {
+      bool replaced = false;
+      for (ParamEntry& mine : w.controller.params.entries) {
+        if (mine.key == e.key) {
+          mine = e;
+          replaced = true;
+        }
+      }
+      if (!replaced) w.controller.params.entries.push_back(e);
+    }
+  }
+  return w;
+}
+
 ControllerContext WorldSpec::MakeControllerContext() const {
   ControllerContext ctx;
   ctx.num_avs = NumAvs();

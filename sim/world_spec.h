@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct ControllerSpec {
   std::string name;  // plugin name: loads mixsim_controller_<name>.so
   Params params;     // handed to the plugin, which validates them
   SourceMark name_mark;
+  // Parameters merged over `params` when the world runs with another controller
+  // (`--set controller.name=...` or `mixsim compare`), by controller name.
+  std::map<std::string, Params> extra_params;
+  // Controllers whose extra_params said `inherit_params: false`: they start from
+  // no parameters instead of `params` (e.g. acc next to an MPC).
+  std::set<std::string> no_inherit;
 };
 
 struct PlantSpec {
@@ -78,6 +85,9 @@ struct WorldSpec {
   std::map<std::string, PaperValues> paper;  // by controller name
 
   std::int64_t Steps() const;
+  // This world with controller `name`: its params are `params` with
+  // `extra_params[name]` merged over them (same key: the extra one wins).
+  WorldSpec WithController(const std::string& name) const;
   int NumAvs() const { return static_cast<int>(avs.size()); }
   ControllerContext MakeControllerContext() const;
 };

@@ -34,6 +34,10 @@ controller:
     q_ref: 5             # Q1
     q_follow: 5          # Q2
     r_acc: 10            # R
+  # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
+  # merged over `params`; acc starts from its own defaults instead.
+  extra_params:
+    acc: {inherit_params: false}
 
 plant: {type: kinematic}
 

@@ -27,6 +27,10 @@ reference:
 controller:
   name: nominal_mpc
   params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 15}
+  # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
+  # merged over `params`; acc starts from its own defaults instead.
+  extra_params:
+    acc: {inherit_params: false}
 
 plant: {type: kinematic}
 

@@ -62,11 +62,19 @@ std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcCon
     hi[n] = ClampToLimits(ctx.limits, ctx.dt_s, v[n], kQpInf);
     floor[n] = lo[n];
   }
-  // Braking c^2 / (2 d) harder than the vehicle in front stops a closing speed c
-  // within the d = gap - Delta that is left.
+  // How much harder than the vehicle in front a vehicle must brake. Closing at c
+  // with d = gap - Delta left, c^2 / (2 d) stops the closing in time; d is taken
+  // as at least one step of closing, so that inside Delta the demand stays finite
+  // (c / 2T) instead of jumping to full braking for a tiny c. Inside Delta a
+  // proportional term opens the gap again.
   auto needed = [&ctx](double closing, double gap) {
-    if (closing <= 0.0) return -kQpInf;
-    return closing * closing / (2.0 * std::max(gap - ctx.delta_m, 1e-3));
+    const double short_m = std::max(0.0, ctx.delta_m - gap);
+    double need = short_m > 0.0 ? kGapGain * short_m : -kQpInf;
+    if (closing > 0.0) {
+      const double room = std::max(gap - ctx.delta_m, closing * ctx.dt_s);
+      need = std::max(need, 0.0) + closing * closing / (2.0 * room);
+    }
+    return need;
   };
 
   // Nominal: the leader tracks the reference, softly with the HV close behind;

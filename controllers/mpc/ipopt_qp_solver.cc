@@ -201,6 +201,7 @@ struct IpoptQpSolver::Impl {
   Ipopt::SmartPtr<QpTnlp> tnlp;
   QpSolverOptions options;
   bool initialized = false;
+  bool solved_once = false;
 };
 
 IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions& options)
@@ -247,7 +248,13 @@ void IpoptQpSolver::Solve(const QpData& data, const QpIterate* start, QpResult* 
       o.SetNumericValue("mu_init", 0.1);
     }
     impl_->tnlp->Prepare(&data, start, result);
-    const Ipopt::ApplicationReturnStatus s = impl_->app->OptimizeTNLP(impl_->tnlp);
+    // The structure never changes, so after the first solve Ipopt keeps its
+    // algorithm objects and MUMPS instance: creating and ending a MUMPS instance
+    // cost about as much as the few iterations of a warm-started solve.
+    const Ipopt::ApplicationReturnStatus s = impl_->solved_once
+                                                 ? impl_->app->ReOptimizeTNLP(impl_->tnlp)
+                                                 : impl_->app->OptimizeTNLP(impl_->tnlp);
+    impl_->solved_once = true;
     result->status = ToSolveStatus(s);
     if (result->status != SolveStatus::kOptimal) result->message = IpoptStatusName(s);
     if (Ipopt::IsValid(impl_->app->Statistics())) {

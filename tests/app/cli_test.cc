@@ -120,6 +120,34 @@ TEST_F(Cli, ExistingOutputNeedsForce) {
   EXPECT_EQ(Leftovers(), std::vector<std::string>{"out"});
 }
 
+TEST_F(Cli, CompareWritesEachRunAndTheReport) {
+  std::string text = kAccWorld;
+  text.replace(text.find("{name: acc}"), 11,
+               "{name: acc, params: {k_ref: 0.5}, extra_params: {acc2: {k_ref: 0.9}}}");
+  const std::string w = World("w.yaml", text);
+  // acc2 does not exist: the comparison fails before running anything.
+  const Result bad = Mixsim("compare " + w + " --controllers acc,acc2 --out " + (dir_ / "c").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("controller plugin 'acc2': not found"), std::string::npos) << bad.out;
+  EXPECT_TRUE(Leftovers().empty());
+  const Result r = Mixsim("compare " + w + " --controllers acc --quiet --out " + (dir_ / "c").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"acc/trajectory.csv", "acc/metrics.json", "comparison.json", "report.md"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "c" / f)) << f;
+  }
+}
+
+// A plugin that rejects its parameters must give exit code 2, not a crash: the
+// exception is made inside the plugin, which is unloaded while it propagates.
+TEST_F(Cli, ParameterErrorFromAPluginSurvivesItsUnloading) {
+  std::string text = kAccWorld;
+  text.replace(text.find("{name: acc}"), 11, "{name: nominal_mpc, params: {horizon_steps: 0}}");
+  const std::string w = World("w.yaml", text);
+  const Result r = Mixsim("compare " + w + " --controllers nominal_mpc --out " + (dir_ / "c").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, w + ":7:57: controller.params.horizon_steps: expected an integer >= 1, got 0\n");
+}
+
 TEST_F(Cli, ValidateChecksWithoutRunning) {
   const std::string w = World("w.yaml", kAccWorld);
   const Result r = Mixsim("validate " + w);
