@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -153,11 +154,17 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
 int main(int argc, char** argv) {
   std::string formulation = "default", cases = "all";
   bool cold = false;
+  std::pair<int, int> single{0, 0};
   std::vector<std::pair<std::string, std::string>> extra;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg.rfind("--formulation=", 0) == 0) formulation = arg.substr(14);
     else if (arg.rfind("--cases=", 0) == 0) cases = arg.substr(8);
+    else if (arg.rfind("--case=", 0) == 0) {
+      const std::string nn = arg.substr(7);
+      single = {std::atoi(nn.c_str()), std::atoi(nn.substr(nn.find(',') + 1).c_str())};
+      cases = "single";
+    }
     else if (arg == "--cold") cold = true;
     else if (arg == "--trace") g_trace = true;
     else if (arg == "--param" && i + 1 < argc) {
@@ -181,6 +188,7 @@ int main(int argc, char** argv) {
   else forms = {formulation};
 
   std::vector<std::pair<int, int>> sizes;
+  if (cases == "single") sizes.push_back(single);
   if (cases == "paper" || cases == "all") sizes.emplace_back(6, 2);
   if (cases == "grid" || cases == "all") {
     for (int n : {6, 20, 50}) {

@@ -1,11 +1,10 @@
 #include "models/gp.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
 
 namespace mixsim {
 namespace {
@@ -29,8 +28,8 @@ void ValidateData(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
   ValidateHyp(hyp);
   Require(inputs.rows() >= 1, "expected at least one training point");
   Require(inputs.cols() == hyp.dim(), "inputs have " + std::to_string(inputs.cols()) +
-                                          " columns but there are " +
-                                          std::to_string(hyp.dim()) + " length scales");
+                                          " columns but there are " + std::to_string(hyp.dim()) +
+                                          " length scales");
   Require(targets.size() == inputs.rows(), "inputs and targets differ in length");
   Require(inputs.allFinite() && targets.allFinite(), "training data must be finite");
 }
@@ -84,6 +83,13 @@ void CheckQuery(std::span<const double> x, int dim) {
     throw std::invalid_argument("gp: query has " + std::to_string(x.size()) +
                                 " coordinates, expected " + std::to_string(dim));
   }
+}
+
+// A workspace of the wrong size (default-constructed, or from another GP) is resized
+// here once; after that first call prediction never allocates.
+void SizeWorkspace(GpWorkspace* ws, Eigen::Index n, Eigen::Index dim) {
+  if (ws->k.size() != n) ws->k.resize(n);
+  if (ws->xs.size() != dim) ws->xs.resize(dim);
 }
 
 constexpr double kLog2Pi = 1.8378770664093454836;  // log(2 pi)
@@ -141,6 +147,7 @@ GpWorkspace ExactGp::MakeWorkspace() const {
 
 void ExactGp::KernelVector(std::span<const double> x, GpWorkspace* ws) const {
   CheckQuery(x, dim());
+  SizeWorkspace(ws, size(), dim());
   const int dim = this->dim();
   const double sf2 = hyp_.signal_std * hyp_.signal_std;
   for (int d = 0; d < dim; ++d) ws->xs[d] = x[d] / hyp_.length_scale[d];
@@ -192,7 +199,8 @@ FitcGp::FitcGp(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
   const Eigen::MatrixXd lm = llt_mm.matrixL();
   const Eigen::MatrixXd v = lm.triangularView<Eigen::Lower>().solve(KernelMatrix(zs_, xs, sf2));
   // Lambda = diag(K_nn - Q_nn) + sigma_n^2 I; k(x, x) = sigma_f^2 for the SE kernel.
-  const Eigen::VectorXd lambda = (sf2 - v.colwise().squaredNorm().array() + sn2).matrix().transpose();
+  const Eigen::VectorXd lambda =
+      (sf2 - v.colwise().squaredNorm().array() + sn2).matrix().transpose();
   const Eigen::MatrixXd vl = v * lambda.cwiseSqrt().cwiseInverse().asDiagonal();
   const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(m, m) + vl * vl.transpose();
   const Eigen::LLT<Eigen::MatrixXd> llt_a(a);
@@ -213,6 +221,7 @@ GpWorkspace FitcGp::MakeWorkspace() const {
 
 void FitcGp::KernelVector(std::span<const double> x, GpWorkspace* ws) const {
   CheckQuery(x, dim());
+  SizeWorkspace(ws, num_inducing(), dim());
   const int dim = this->dim();
   const double sf2 = hyp_.signal_std * hyp_.signal_std;
   for (int d = 0; d < dim; ++d) ws->xs[d] = x[d] / hyp_.length_scale[d];
@@ -252,8 +261,7 @@ GpPrediction FitcGp::Predict(std::span<const double> x) const {
 
 // ---------------------------------------------------------------- likelihoods
 
-GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp,
-                                        const Eigen::MatrixXd& inputs,
+GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
                                         const Eigen::VectorXd& targets, bool with_gradient) {
   ValidateData(hyp, inputs, targets);
   const int dim = hyp.dim();
@@ -297,7 +305,7 @@ GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp,
   }
   out.grad_log_hyp.resize(dim + 2);
   out.grad_log_hyp.head(dim) = g_l;
-  out.grad_log_hyp[dim] = g_sf;       // dK/dlog sigma_f = 2 K_f, times 1/2
+  out.grad_log_hyp[dim] = g_sf;            // dK/dlog sigma_f = 2 K_f, times 1/2
   out.grad_log_hyp[dim + 1] = sn2 * tr_g;  // dK/dlog sigma_n = 2 sigma_n^2 I, times 1/2
   return out;
 }
@@ -311,8 +319,7 @@ GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp,
 // A = I + V Lambda^-1 V^T (= L_A L_A^T) one has P C^-1 = L_K^-T A^-1 V Lambda^-1,
 // P C^-1 P^T = K^-1 - L_K^-T A^-1 L_K^-1 and
 // diag(C^-1)_i = 1/lambda_i - |L_A^-1 v_i|^2 / lambda_i^2, all O(n m^2).
-GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
-                                       const Eigen::MatrixXd& inputs,
+GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
                                        const Eigen::VectorXd& targets,
                                        const Eigen::MatrixXd& inducing, bool with_gradient,
                                        const FitcOptions& options) {
@@ -334,7 +341,8 @@ GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
   const Eigen::MatrixXd lk = llt_k.matrixL();
   const Eigen::MatrixXd u = KernelMatrix(zs, xs, sf2);
   const Eigen::MatrixXd v = lk.triangularView<Eigen::Lower>().solve(u);
-  const Eigen::VectorXd lambda = (sf2 - v.colwise().squaredNorm().array() + sn2).matrix().transpose();
+  const Eigen::VectorXd lambda =
+      (sf2 - v.colwise().squaredNorm().array() + sn2).matrix().transpose();
   const Eigen::VectorXd inv_lambda = lambda.cwiseInverse();
   const Eigen::MatrixXd v_il = v * inv_lambda.asDiagonal();  // V Lambda^-1
   Eigen::MatrixXd a = Eigen::MatrixXd::Identity(m, m) + v_il * v.transpose();
@@ -345,7 +353,8 @@ GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
   const Eigen::VectorXd y_il = targets.cwiseProduct(inv_lambda);
   const Eigen::VectorXd s = llt_a.solve(v * y_il);
   const Eigen::VectorXd beta = y_il - (v.transpose() * s).cwiseProduct(inv_lambda);
-  double log_det_half = 0.5 * lambda.array().log().sum();  // 1/2 log|C| = 1/2 log|Lambda| + log|L_A|
+  double log_det_half =
+      0.5 * lambda.array().log().sum();  // 1/2 log|C| = 1/2 log|Lambda| + log|L_A|
   for (Eigen::Index i = 0; i < m; ++i) log_det_half += std::log(la(i, i));
 
   GpLikelihood out;
@@ -353,8 +362,8 @@ GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
   if (!with_gradient) return out;
 
   const auto lk_t = lk.transpose().triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd p = lk_t.solve(v);                                  // K^-1 U
-  const Eigen::MatrixXd h = llt_a.matrixL().solve(v);                       // L_A^-1 V
+  const Eigen::MatrixXd p = lk_t.solve(v);             // K^-1 U
+  const Eigen::MatrixXd h = llt_a.matrixL().solve(v);  // L_A^-1 V
   const Eigen::MatrixXd p_cinv = lk_t.solve(llt_a.matrixU().solve(h * inv_lambda.asDiagonal()));
   const Eigen::VectorXd diag_cinv =
       inv_lambda - h.colwise().squaredNorm().transpose().cwiseProduct(inv_lambda.cwiseAbs2());
@@ -365,8 +374,8 @@ GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
   const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(m, m);
   const Eigen::MatrixXd k_inv = llt_k.solve(eye);
   const Eigen::MatrixXd t = llt_a.matrixL().solve(lk.triangularView<Eigen::Lower>().solve(eye));
-  const Eigen::MatrixXd m_k = pb * pb.transpose() - (k_inv - t.transpose() * t) -
-                              pg_diag * p.transpose();
+  const Eigen::MatrixXd m_k =
+      pb * pb.transpose() - (k_inv - t.transpose() * t) - pg_diag * p.transpose();
 
   Eigen::VectorXd g_l = Eigen::VectorXd::Zero(dim);
   Eigen::MatrixXd g_z = Eigen::MatrixXd::Zero(m, dim);  // in scaled coordinates first

@@ -10,9 +10,9 @@
 // observation is latent_var + noise_var().
 #pragma once
 
-#include <span>
-
 #include <Eigen/Core>
+#include <cstddef>
+#include <span>
 
 namespace mixsim {
 
@@ -32,13 +32,20 @@ struct GpHyperparameters {
   double Kernel(std::span<const double> a, std::span<const double> b) const;
 };
 
+// Views a contiguous Eigen vector (fixed or dynamic size) as the span the GP takes.
+template <typename Derived>
+std::span<const double> AsSpan(const Eigen::PlainObjectBase<Derived>& v) {
+  return {v.data(), static_cast<std::size_t>(v.size())};
+}
+
 struct GpPrediction {
   double mean = 0.0;        // mu^d, eq. (7a)
   double latent_var = 0.0;  // Sigma^d, eq. (7b): variance of g, without sigma_n^2
 };
 
 // Scratch space for allocation-free prediction; make one per thread with
-// MakeWorkspace() of the GP it is used with and reuse it.
+// MakeWorkspace() of the GP it is used with and reuse it (a workspace of the wrong size
+// is resized on first use, which allocates once).
 struct GpWorkspace {
   Eigen::VectorXd k;   // kernel vector k_* (n for the exact GP, m for FITC)
   Eigen::VectorXd xs;  // the query scaled by 1/l
@@ -123,21 +130,19 @@ class FitcGp {
 // log-hyperparameters (ordering as GpHyperparameters::ToLog()).
 struct GpLikelihood {
   double value = 0.0;
-  Eigen::VectorXd grad_log_hyp;  // D + 2; empty unless requested
+  Eigen::VectorXd grad_log_hyp;   // D + 2; empty unless requested
   Eigen::MatrixXd grad_inducing;  // m x D (FITC only); empty unless requested
 };
 
 // Exact GP: -1/2 g^T (K + s^2 I)^-1 g - 1/2 log|K + s^2 I| - n/2 log(2 pi). The
 // gradient is 1/2 tr((alpha alpha^T - K_y^-1) dK_y/dtheta) (Rasmussen & Williams eq. 5.9):
 // O(n^3) time, two n x n matrices of memory.
-GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp,
-                                        const Eigen::MatrixXd& inputs,
+GpLikelihood ExactLogMarginalLikelihood(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
                                         const Eigen::VectorXd& targets, bool with_gradient);
 
 // FITC: the same with K_y replaced by Q_nn + Lambda, in O(n m^2); analytic gradients
 // w.r.t. the log-hyperparameters and the inducing inputs Z (derivation in gp.cc).
-GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp,
-                                       const Eigen::MatrixXd& inputs,
+GpLikelihood FitcLogMarginalLikelihood(const GpHyperparameters& hyp, const Eigen::MatrixXd& inputs,
                                        const Eigen::VectorXd& targets,
                                        const Eigen::MatrixXd& inducing, bool with_gradient,
                                        const FitcOptions& options = {});

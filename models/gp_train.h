@@ -5,12 +5,11 @@
 // from the exact GP. Everything is deterministic given the seed.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "models/gp.h"
 
@@ -18,8 +17,8 @@ namespace mixsim {
 
 // Explicit distributions on std::mt19937_64's raw bits: the std:: distributions are
 // not specified bit for bit and differ between standard libraries.
-double UniformUnit(std::mt19937_64* rng);      // [0, 1), 53 random bits
-double StandardNormal(std::mt19937_64* rng);   // Box-Muller, one draw per two uniforms
+double UniformUnit(std::mt19937_64* rng);     // [0, 1), 53 random bits
+double StandardNormal(std::mt19937_64* rng);  // Box-Muller, one draw per two uniforms
 
 // Box of the log-hyperparameters, relative to the data's own scale so the same
 // defaults suit inputs in m/s and synthetic tests: l_d in [min, max] x std(input d),
@@ -49,7 +48,8 @@ struct TrainRestart {
   Eigen::VectorXd end_log;
   double log_marginal_likelihood = 0.0;
   int evaluations = 0;
-  std::string status;  // NLopt's result ("ftol reached", "max evaluations", "roundoff limited", ...)
+  std::string
+      status;  // NLopt's result ("ftol reached", "max evaluations", "roundoff limited", ...)
 };
 
 struct ExactTrainResult {

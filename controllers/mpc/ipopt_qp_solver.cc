@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
+#include <string>
 
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
@@ -207,6 +209,8 @@ struct IpoptQpSolver::Impl {
 IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
+  if (const char* w = std::getenv("MIXSIM_WARM_MU")) impl_->options.warm_mu_init = std::atof(w);  // TEMP
+  if (const char* w = std::getenv("MIXSIM_WARM_PUSH")) impl_->options.warm_bound_push = std::atof(w);  // TEMP
   // No console journal: a controller never writes to stdout.
   impl_->app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
   impl_->tnlp = new QpTnlp(structure);
@@ -221,6 +225,24 @@ IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions
   o.SetStringValue("jac_c_constant", "yes");
   o.SetStringValue("jac_d_constant", "yes");
   o.SetStringValue("mehrotra_algorithm", "no");  // crashes in 3.11.9's restoration phase
+  if (const char* extra = std::getenv("MIXSIM_IPOPT_TUNE")) {  // TEMP tuning hook
+    std::string all(extra);
+    size_t pos = 0;
+    while (pos < all.size()) {
+      size_t end = all.find(',', pos);
+      if (end == std::string::npos) end = all.size();
+      const std::string kv = all.substr(pos, end - pos);
+      const size_t eq = kv.find('=');
+      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
+      if (!o.SetIntegerValue(k, std::atoi(v.c_str()), true, false) ||
+          std::to_string(std::atoi(v.c_str())) != v) {
+        char* e = nullptr;
+        const double d = std::strtod(v.c_str(), &e);
+        if (e && *e == 0) o.SetNumericValue(k, d); else o.SetStringValue(k, v);
+      }
+      pos = end + 1;
+    }
+  }
   // Skip reading ./ipopt.opt: a stray file in the working directory must not change results.
   impl_->initialized = impl_->app->Initialize("") == Ipopt::Solve_Succeeded;
 }

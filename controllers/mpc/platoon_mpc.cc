@@ -102,13 +102,11 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   if (cfg_.warm_start && !iterate_.empty()) {
     ShiftIterate(solver_structure(), &iterate_);
     start = &iterate_;
-  } else if (!condensed_) {
-    cold.x.assign(qp_.structure().num_vars, 0.0);
+  } else {
+    cold.x.assign(solver_structure().num_vars, 0.0);
     start = &cold;
   }
-  // Full space: the states of the start come from its accelerations, so the start
-  // satisfies the equalities of this step's measured state exactly.
-  if (!condensed_ && start) qp_.Rollout(obs, hv, &start->x);
+  RepairStart(obs, hv, &start->x);
 
   solver_->Solve(*data, start, &result_);
   diag->status = result_.status;
@@ -131,6 +129,49 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   diag->plan_hv_std_m.resize(n);
   for (int i = 0; i < n; ++i) diag->plan_hv_std_m[i] = std::sqrt(plan_.hv_p_var_m2[i]);
   diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
+}
+
+void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std::vector<double>* start) {
+  const int n = cfg_.horizon_steps, na = ctx_.num_avs, nz = qp_.num_free();
+  const VehicleLimits& lim = ctx_.limits;
+  const double T = ctx_.dt_s;
+  std::vector<double>& x = x_full_;
+  std::copy(start->begin(), start->begin() + nz, x.begin());
+  for (int av = 0; av < na; ++av) {
+    double v = obs.av_v_mps[av];
+    for (int i = 0; i < n; ++i) {
+      double& a = x[qp_.acc(av, i)];
+      a = std::clamp(a, lim.a_min_mps2, lim.a_max_mps2);
+      if (v + T * a > lim.v_max_mps) a = std::max(lim.a_min_mps2, (lim.v_max_mps - v) / T);
+      if (v + T * a < lim.v_min_mps) a = std::min(lim.a_max_mps2, (lim.v_min_mps - v) / T);
+      v += T * a;
+    }
+  }
+  // (17f): the shifted plan's new last step can close a gap below Delta (the old
+  // plan did not constrain what follows its horizon). p_i depends on acc_{i-2} with
+  // weight T^2, so braking the follower there restores the gap at i and leaves the
+  // earlier steps alone; front to back, because a follower braking closes the gap
+  // behind it.
+  for (int i = std::max(qp_.gap_from(), 2); i <= n && na > 1; ++i) {
+    qp_.Rollout(obs, hv, &x);
+    for (int av = 1; av < na; ++av) {
+      const double gap = x[qp_.pos(av - 1, i)] - x[qp_.pos(av, i)];
+      if (gap >= ctx_.delta_m) continue;
+      double& a = x[qp_.acc(av, i - 2)];
+      const double v_before = i - 2 == 0 ? obs.av_v_mps[av] : x[qp_.vel(av, i - 2)];
+      const double lowest = std::max(lim.a_min_mps2, (lim.v_min_mps - v_before) / T);
+      const double a_new = std::min(a, std::max(lowest, a - (ctx_.delta_m - gap) / (T * T)));
+      for (int j = i; j <= n; ++j) x[qp_.pos(av, j)] -= (a - a_new) * T * T * (j - i + 1);
+      a = a_new;
+    }
+  }
+  qp_.Rollout(obs, hv, &x);
+  for (int i = qp_.gap_from(); i <= n; ++i) {
+    const double gap = x[qp_.pos(na - 1, i)] - x[qp_.hv_pos(i)];
+    double& s = x[qp_.slack(i)];
+    s = std::max(s, full_data_.c_lower[qp_.hv_gap_row(i)] - gap);
+  }
+  std::copy(x.begin(), condensed_ ? x.begin() + nz : x.end(), start->begin());
 }
 
 void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) {

@@ -48,6 +48,11 @@ class PlatoonMpc {
 
  private:
   void StepUnchecked(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
+  // Makes a start point satisfy what it cheaply can: speed limits (17h) through its
+  // accelerations, the equalities through its states, (17g) through its slacks. A
+  // shifted plan violates them whenever the measured state differs from the
+  // predicted one, and Ipopt then spends its first iterations on feasibility.
+  void RepairStart(const Observation& obs, const HvCorrection& hv, std::vector<double>* start);
   // Builds plan_ from the accelerations in x_full_.
   void AcceptSolution(const Observation& obs, const HvCorrection& hv);
   void ApplyFallback(const Observation& obs, Command* cmd, Diagnostics* diag);
