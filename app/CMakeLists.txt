@@ -1,2 +1,2 @@
-add_executable(mixsim main.cc)
+add_executable(mixsim main.cc model_commands.cc)
 target_link_libraries(mixsim PRIVATE mixsim_sim CLI11::CLI11)

@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/model_commands.h"
 #include "sim/comparison.h"
 #include "sim/output.h"
 #include "sim/runner.h"
@@ -150,6 +151,30 @@ int Main(int argc, char** argv) {
   compare->add_flag("--force", force, "Replace an existing output directory");
   compare->add_flag("--quiet", quiet, "Do not print the tables");
 
+  TrainArgs train_args;
+  CLI::App* train = app.add_subcommand("train", "Train the ARX+GP human-driver model on driving logs");
+  train->add_option("--runs", train_args.runs, "Run CSVs (data/hitl/ format)")->required()->expected(1, -1);
+  train->add_option("--out", train_args.out, "Model file to write (YAML)")->required();
+  train->add_option("--inducing", train_args.inducing, "FITC inducing points")->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  train->add_option("--subsample", train_args.subsample, "Keep every n-th residual pair")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  train->add_option("--restarts", train_args.restarts, "Hyperparameter optimiser restarts")
+      ->capture_default_str()->check(CLI::Range(1, 100));
+  train->add_option("--seed", train_args.seed, "Seed for restarts and k-means")->capture_default_str();
+  train->add_flag("--keep-collisions", train_args.keep_collisions,
+                  "Do not cut runs at a detected rear-end collision");
+
+  EvaluateArgs eval_args;
+  CLI::App* evaluate = app.add_subcommand("evaluate", "Score a driver model on driving logs");
+  evaluate->add_option("--model", eval_args.model, "Model file (YAML)")->required();
+  evaluate->add_option("--runs", eval_args.runs, "Run CSVs")->required()->expected(1, -1);
+  evaluate->add_option("--json", eval_args.json, "Also write the scores as JSON");
+  evaluate->add_flag("--leave-one-out", eval_args.leave_one_out,
+                     "Also retrain without each run and score it (slow: one training per run)");
+  evaluate->add_flag("--keep-collisions", eval_args.keep_collisions,
+                     "Do not cut runs at a detected rear-end collision");
+
   CommonArgs val_args;
   CLI::App* validate = app.add_subcommand("validate", "Check a world file without running it");
   AddCommon(validate, &val_args);
@@ -169,6 +194,8 @@ int Main(int argc, char** argv) {
   try {
     if (*run) return Run(run_args, out_dir, force, quiet);
     if (*validate) return Validate(val_args);
+    if (*train) return TrainCommand(train_args);
+    if (*evaluate) return EvaluateCommand(eval_args);
     if (*compare) return Compare(cmp_args, controllers, out_dir, force, quiet);
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";

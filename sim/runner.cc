@@ -23,7 +23,12 @@ LoadedController LoadController(const WorldSpec& world, const std::vector<std::s
 namespace {
 
 std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world) {
-  return std::make_unique<ArxDriver>(world.driver.arx);
+  if (!world.driver.learned) return std::make_unique<ArxDriver>(world.driver.arx);
+  GpDriverOptions o;
+  o.gp = world.driver.gp;
+  o.mode = world.driver.mode;
+  o.seed = world.seed;
+  return std::make_unique<GpDriver>(world.driver.learned, o);
 }
 
 }  // namespace

@@ -113,12 +113,22 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
     const std::string dpath = path + ".driver";
     const Params dp = MapToParams(node["driver"], dpath, ctx.src);
     ParamReader dr(dp);
-    w->driver.model = dr.Choice("model", "arx", {"arx"});
-    const ArxCoefficients paper = ArxCoefficients::Paper();
-    const auto c = dr.Doubles("arx_c", {paper.c.begin(), paper.c.end()}, 4);
-    const auto b = dr.Doubles("arx_b", {paper.b.begin(), paper.b.end()}, 4);
-    std::copy(c.begin(), c.end(), w->driver.arx.c.begin());
-    std::copy(b.begin(), b.end(), w->driver.arx.b.begin());
+    w->driver.model = dr.String("model", "arx");
+    if (w->driver.model == "arx") {
+      const ArxCoefficients paper = ArxCoefficients::Paper();
+      const auto c = dr.Doubles("arx_c", {paper.c.begin(), paper.c.end()}, 4);
+      const auto b = dr.Doubles("arx_b", {paper.b.begin(), paper.b.end()}, 4);
+      std::copy(c.begin(), c.end(), w->driver.arx.c.begin());
+      std::copy(b.begin(), b.end(), w->driver.arx.b.begin());
+    } else {
+      // A learned model: its file holds its own ARX coefficients.
+      const std::string path = dr.Path("model", "");
+      w->driver.model = path;
+      w->driver.learned = std::make_shared<const HvModel>(ReadHvModel(path));
+      w->driver.arx = w->driver.learned->arx();
+      w->driver.gp = *ParseGpKind(dr.Choice("gp", "exact", {"exact", "fitc", "none"}));
+      w->driver.mode = *ParseGpDriverMode(dr.Choice("mode", "mean", {"mean", "sample"}));
+    }
     dr.Finish();
   }
   r.Finish();

@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "controllers/api/controller.h"
 #include "models/arx.h"
+#include "models/hv_model.h"
 #include "sim/reference.h"
 
 namespace mixsim {
@@ -22,8 +24,13 @@ struct VehicleSpec {
 };
 
 struct DriverSpec {
-  std::string model = "arx";  // "arx": eq. (2) with the coefficients below
+  // "arx": eq. (2) with the coefficients below; otherwise the path of a learned
+  // ARX+GP model file (mixsim train), driven by eq. (10a).
+  std::string model = "arx";
   ArxCoefficients arx = ArxCoefficients::Paper();
+  std::shared_ptr<const HvModel> learned;  // loaded once, shared read-only
+  GpKind gp = GpKind::kExact;
+  GpDriverMode mode = GpDriverMode::kMean;
 };
 
 struct ReferenceSpec {

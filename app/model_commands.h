@@ -1,0 +1,30 @@
+// `mixsim train` and `mixsim evaluate`: the learned human-driver model.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mixsim {
+
+struct TrainArgs {
+  std::vector<std::string> runs;
+  std::string out;
+  int inducing = 20;
+  int subsample = 5;
+  int restarts = 5;
+  std::uint64_t seed = 1;
+  bool keep_collisions = false;
+};
+int TrainCommand(const TrainArgs& a);
+
+struct EvaluateArgs {
+  std::string model;
+  std::vector<std::string> runs;
+  std::string json;
+  bool leave_one_out = false;  // retrain without each run, evaluate on it
+  bool keep_collisions = false;
+};
+int EvaluateCommand(const EvaluateArgs& a);
+
+}  // namespace mixsim
