@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -84,7 +86,6 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   const int nz = qp_.num_free();
   std::string why;
   if (CertainlyInfeasible(ctx_, cfg_, obs, &why)) {
-    if (cfg_.warm_start && !iterate_.empty()) ShiftIterate(solver_structure(), &iterate_);
     diag->status = SolveStatus::kInfeasible;
     diag->message = why;
     ApplyFallback(obs, cmd, diag);
@@ -97,16 +98,27 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
     data = &condensed_data_;
   }
 
-  QpIterate cold;
-  QpIterate* start = nullptr;
+  // Two start points from the last accepted solve: held as it was, and shifted by
+  // the steps since. Shifting is right when the plan is being followed; with a
+  // short horizon the optimal plan is often nearly the same from step to step
+  // (it keeps postponing the same manoeuvre), and then the held one is the closer.
+  // The one with the better merit on this step's QP is used.
+  QpIterate* start = &start_;
   if (cfg_.warm_start && !iterate_.empty()) {
-    ShiftIterate(solver_structure(), &iterate_);
-    start = &iterate_;
+    start_ = iterate_;
+    RepairStart(obs, hv, &start_.x);
+    shifted_ = iterate_;
+    for (int k = 0; k <= plan_age_; ++k) ShiftIterate(solver_structure(), &shifted_);
+    RepairStart(obs, hv, &shifted_.x);
+    const double w = cfg_.slack_weight;
+    if (QpMerit(solver_structure(), *data, shifted_.x, w) < QpMerit(solver_structure(), *data, start_.x, w)) {
+      start = &shifted_;
+    }
   } else {
-    cold.x.assign(solver_structure().num_vars, 0.0);
-    start = &cold;
+    start_ = QpIterate{};  // primal only: a cold start
+    start_.x.assign(solver_structure().num_vars, 0.0);
+    RepairStart(obs, hv, &start_.x);
   }
-  RepairStart(obs, hv, &start->x);
 
   solver_->Solve(*data, start, &result_);
   diag->status = result_.status;
@@ -119,6 +131,13 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   }
   std::copy(result_.iterate.x.begin(), result_.iterate.x.begin() + nz, x_full_.begin());
   AcceptSolution(obs, hv);
+  if (std::getenv("MIXSIM_DEBUG_PLAN")) {  // TEMP
+    std::fprintf(stderr, "plan k=%lld:", static_cast<long long>(obs.step));
+    for (double a : plan_.acc_mps2) std::fprintf(stderr, " %.3f", a);
+    std::fprintf(stderr, " | s:");
+    for (int j = qp_.num_free() - qp_.num_gap_steps(); j < qp_.num_free(); ++j) std::fprintf(stderr, " %.4f", result_.iterate.x[j]);
+    std::fprintf(stderr, "\n");
+  }
   std::swap(iterate_, result_.iterate);
 
   const int n = cfg_.horizon_steps;

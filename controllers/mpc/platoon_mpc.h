@@ -68,7 +68,8 @@ class PlatoonMpc {
   std::unique_ptr<IpoptQpSolver> solver_;
 
   QpData full_data_, condensed_data_;
-  QpIterate iterate_;  // last accepted primal-dual point, shifted each step
+  QpIterate iterate_;  // primal-dual point of the last accepted solve
+  QpIterate start_, shifted_;  // this step's start candidates
   QpResult result_;
   std::vector<double> x_full_;  // full-space point of the accepted solve
   MpcPlan plan_;

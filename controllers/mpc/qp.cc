@@ -1,5 +1,9 @@
 #include "controllers/mpc/qp.h"
 
+#include <algorithm>
+
+#include <Eigen/Dense>
+
 namespace mixsim {
 namespace {
 
@@ -10,6 +14,21 @@ void Shift(const std::vector<int>& next, std::vector<double>* v) {
 }
 
 }  // namespace
+
+double QpMerit(const QpStructure& s, const QpData& d, const std::vector<double>& x, double violation_weight) {
+  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), s.num_vars);
+  const Eigen::VectorXd hx = s.hessian * xv;
+  const Eigen::VectorXd ax = s.jacobian * xv;
+  double f = 0.0, viol = 0.0;
+  for (int j = 0; j < s.num_vars; ++j) {
+    f += (0.5 * hx[j] + d.gradient[j]) * x[j];
+    viol += std::max(0.0, d.x_lower[j] - x[j]) + std::max(0.0, x[j] - d.x_upper[j]);
+  }
+  for (int r = 0; r < s.num_cons; ++r) {
+    viol += std::max(0.0, d.c_lower[r] - ax[r]) + std::max(0.0, ax[r] - d.c_upper[r]);
+  }
+  return f + violation_weight * viol;
+}
 
 void ShiftIterate(const QpStructure& s, QpIterate* it) {
   Shift(s.var_next, &it->x);

@@ -41,6 +41,10 @@ struct QpIterate {
   bool empty() const { return x.empty(); }
 };
 
+// The objective at x plus `violation_weight` times the total violation of the rows
+// and bounds: a cheap score to choose between start points.
+double QpMerit(const QpStructure& s, const QpData& d, const std::vector<double>& x, double violation_weight);
+
 // Moves an iterate one prediction step forward for a warm start; the last step
 // keeps its value.
 void ShiftIterate(const QpStructure& s, QpIterate* it);

@@ -1,0 +1,82 @@
+#include "controllers/gp_mpc/gp_mpc.h"
+
+#include <cmath>
+
+#include "controllers/gp_mpc/normal_quantile.h"
+
+namespace mixsim {
+
+GpMpc::GpMpc(const ControllerContext& ctx, const MpcConfig& mpc, const GpMpcConfig& cfg,
+             std::shared_ptr<const HvModel> model)
+    : ctx_(ctx), cfg_(cfg), model_(std::move(model)), ws_(model_->MakeWorkspace(cfg.gp)),
+      mpc_(ctx, mpc) {
+  const int n = mpc.horizon_steps;
+  hv_.mean_offset_mps.assign(n, 0.0);
+  hv_.variance_m2ps2.assign(n, 0.0);
+  hv_.quantile = NormalQuantile(cfg.p_def);
+}
+
+void GpMpc::InputsAt(const Observation& obs, int j, double* v_hv, double* v_av) const {
+  if (j == 0) {
+    *v_hv = obs.hv_v_mps;
+    *v_av = obs.last_av_v_hist_mps[0];
+    return;
+  }
+  const MpcPlan* plan = mpc_.last_plan();
+  if (!plan) {
+    *v_hv = obs.hv_v_mps;
+    *v_av = obs.last_av_v_hist_mps[0];
+    return;
+  }
+  // The plan was made at step k - age: its hv_v_mps[i] is v^H at that step + i
+  // (i = 0..N-1) and its v_mps[av][i] is the AV's speed at that step + i + 1.
+  const int age = mpc_.plan_age_steps() + 1;  // it was accepted before this step
+  const int n = plan->steps;
+  const int hv_i = std::min(j + age, n - 1);
+  const int av_i = std::min(j + age - 1, n - 1);
+  *v_hv = plan->hv_v_mps[hv_i];
+  *v_av = plan->v_mps[(ctx_.num_avs - 1) * n + av_i];
+}
+
+void GpMpc::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
+  const int n = mpc_.horizon_steps();
+  // (17d)/(17e) at step i use the GP at i - 1: i = 0 takes the measured k - 1, the
+  // others the previous plan shifted to this step (Sec. V-D: one GP evaluation per
+  // horizon step, along a trajectory known before the solve).
+  for (int i = 0; i < n; ++i) {
+    double v_hv = 0.0, v_av = 0.0;
+    if (i == 0) {
+      v_hv = obs.hv_v_hist_mps[1];
+      v_av = obs.last_av_v_hist_mps[1];
+    } else {
+      InputsAt(obs, i - 1, &v_hv, &v_av);
+    }
+    const GpPrediction g = model_->Correction(cfg_.gp, std::max(0.0, v_hv), std::max(0.0, v_av), &ws_);
+    hv_.mean_offset_mps[i] = g.mean;
+    // The paper's code added a standard deviation here; (12d) needs the variance.
+    hv_.variance_m2ps2[i] = g.latent_var;
+  }
+  mpc_.Step(obs, hv_, cmd, diag);
+}
+
+std::unique_ptr<Controller> CreateGpMpc(const ControllerContext& ctx, const Params& params) {
+  ParamReader r(params);
+  const bool own_arx = r.Has("arx_c") || r.Has("arx_b");
+  MpcConfig mpc = ReadMpcConfig(&r);
+  GpMpcConfig cfg;
+  r.Require("model", "the path of a model file written by mixsim train, e.g. ../models/hv_hitl.yaml");
+  cfg.model_path = r.Path("model", "");
+  cfg.gp = *ParseGpKind(r.Choice("gp", "fitc", {"fitc", "exact"}));
+  cfg.p_def = r.Double("p_def", cfg.p_def, 0.5, 0.999999);
+  if (cfg.p_def <= 0.5) r.Fail("p_def", "expected a probability in (0.5, 1), got 0.5");
+  r.Finish();
+  auto model = std::make_shared<const HvModel>(ReadHvModel(cfg.model_path));
+  if (!own_arx) {
+    // The model's own ARX, so the MPC predicts the driver it was trained around.
+    mpc.arx_c = model->arx().c;
+    mpc.arx_b = model->arx().b;
+  }
+  return std::make_unique<GpMpc>(ctx, mpc, cfg, std::move(model));
+}
+
+}  // namespace mixsim
