@@ -70,5 +70,26 @@ TEST(ArxDriver, SettlesAtTheInputAndNeverReverses) {
   for (int k = 0; k < 100; ++k) EXPECT_NEAR(cruise.Step(20.0), 20.0, 1e-6);
 }
 
+// The HV's distance lost to the AV ahead, ∫(u - y) dt, after a unit speed step: the
+// negative of the model's mean delay. For the Sec. IV-A coefficients it is +0.2 s of
+// lead, not a lag: at a steady speed v the HV sits 0.2 v closer than at rest, which is
+// why the paper's worlds (12 m apart at rest, Δ = 10 m) cannot keep Δ above 10 m/s
+// with this driver (docs/reproduction.md).
+TEST(ArxDriver, MeanDelayOfThePaperModelIsALeadOfPointTwoSeconds) {
+  ArxDriver d(ArxCoefficients::Paper());
+  d.Reset(0.0, 0.0);
+  double gap_change_m = 0.0, v_prev = 0.0;
+  // 500 s: long enough for the response to settle (the model also has a very slow
+  // pole, 1 + sum(c) = 1e-4, whose drift shows only over far longer runs).
+  for (int k = 0; k < 5000; ++k) {
+    const double v = d.Step(1.0);
+    gap_change_m += 0.1 * (1.0 - v_prev);  // p_AV += T u, p_HV += T v_k
+    v_prev = v;
+  }
+  // -0.2 s from the linear model; the clamp of its small initial dip below zero
+  // (min -0.011) costs another 2 mm per m/s.
+  EXPECT_NEAR(gap_change_m, -0.202, 5e-4);
+}
+
 }  // namespace
 }  // namespace mixsim
