@@ -1,33 +1,38 @@
 // mpc_bench: closed-loop solve times of the nominal MPC on the emergency-braking
-// scenario of Sec. VI-B (v_ref 35 -> 20 m/s at 40 s -> 10 at 80 s -> 2 at 100 s ->
-// 0 at 120 s, 130 s at T = 0.1 s, all at rest, leader at 0 m, AVs every 12 m,
-// the HV 12 m behind the last AV). AVs move by (9), the HV by the ARX driver of (2).
+// scenario of Sec. VI-B: v_ref 35 -> 20 m/s at 40 s -> 10 at 80 s -> 2 at 100 s ->
+// 0 at 120 s, 130 s at T = 0.1 s, everyone at rest, the leader at 0 m, AVs every
+// 12 m, the HV 12 m behind the last AV. AVs move by (9), the HV by the ARX driver
+// of (2) and (10b).
 //
-//   build/dev/bin/mpc_bench [--formulation=full|condensed|both] [--cases=paper|grid|all]
-//                           [--cold] [--param key=value ...]
+//   mpc_bench [--cases=paper|grid|all] [--case=N,NA] [--formulation=auto|full|condensed|both]
+//             [--cold] [--trace] [--param key=value]...
 //
-// Prints one markdown table row per case: solve wall time per step (steady_clock
-// around Controller::Step), Ipopt iterations, unsuccessful solves, fallbacks, and
-// the smallest gaps as a sanity check that the timings are of a working controller.
+// One markdown table row per case: wall time of Controller::Step (steady_clock;
+// max CPU ms is the same step's largest thread CPU time),
+// Ipopt iterations, unsuccessful solves, fallbacks, steps whose plan needed the
+// (17g) slack, and the smallest gaps, so that the times are known to come from a
+// controller that works. --trace prints one line per step on stderr.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <ctime>
 #include <exception>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "controllers/api/controller.h"
+#include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/nominal.h"
 #include "models/driver_model.h"
 
 namespace {
 
 using namespace mixsim;
-
-bool g_trace = false;  // --trace: one line per step on stderr
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
 
 double Reference(double t_s) {
   if (t_s < 40.0) return 35.0;
@@ -38,18 +43,26 @@ double Reference(double t_s) {
 }
 
 struct Case {
-  int horizon;
-  int num_avs;
-  std::string formulation;
+  int horizon = 6;
+  int num_avs = 2;
+  std::string formulation = "auto";
 };
+
+// CPU time of this thread: unlike wall time it does not count the steps the host
+// preempts us, which is what makes single wall-time maxima jump between runs here.
+double ThreadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 struct Result {
-  double mean_ms = 0, std_ms = 0, p99_ms = 0, max_ms = 0, iters_mean = 0;
-  int failures = 0, fallbacks = 0, steps = 0;
-  double min_av_gap_m = 1e9, min_hv_gap_m = 1e9, max_slack_m = 0;
+  double mean_ms = 0, std_ms = 0, p99_ms = 0, max_ms = 0, max_cpu_ms = 0, iters_mean = 0;
+  int failures = 0, fallbacks = 0, slack_steps = 0;
+  double min_av_gap_m = INFINITY, min_hv_gap_m = INFINITY, max_slack_m = 0;
 };
 
-Params MakeParams(const Case& c, bool cold, const std::vector<std::pair<std::string, std::string>>& extra) {
+Params MakeParams(const Case& c, const KeyValues& extra) {
   Params p;
   auto add = [&p](const std::string& k, const std::string& v) {
     ParamEntry e;
@@ -59,17 +72,16 @@ Params MakeParams(const Case& c, bool cold, const std::vector<std::pair<std::str
   };
   add("horizon_steps", std::to_string(c.horizon));
   add("formulation", c.formulation);
-  if (cold) add("warm_start", "false");
   for (const auto& [k, v] : extra) add(k, v);
   return p;
 }
 
-Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, std::string>>& extra) {
+Result Run(const Case& c, const KeyValues& extra, bool trace) {
   ControllerContext ctx;
   ctx.num_avs = c.num_avs;
   ctx.dt_s = 0.1;
   ctx.delta_m = 10.0;
-  const std::unique_ptr<Controller> ctrl = CreateNominalMpc(ctx, MakeParams(c, cold, extra));
+  const std::unique_ptr<Controller> ctrl = CreateNominalMpc(ctx, MakeParams(c, extra));
   const int na = c.num_avs, preview = ctrl->PreviewSteps();
   const double T = ctx.dt_s;
 
@@ -78,7 +90,7 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
   double hp = p[na - 1] - 12.0, hv = 0.0;
   ArxDriver driver(ArxCoefficients::Paper());
   driver.Reset(0.0, 0.0);
-  History4 hv_hist{}, last_hist{};
+  History4 hv_hist{}, last_hist{};  // v_k .. v_{k-3}, at rest before t = 0
 
   const int steps = static_cast<int>(std::lround(130.0 / T));
   std::vector<double> times_ms;
@@ -102,15 +114,18 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
     obs.v_ref_mps.resize(preview);
     for (int i = 0; i < preview; ++i) obs.v_ref_mps[i] = Reference(t + (i + 1) * T);
 
+    const double c0 = ThreadCpuMs();
     const auto t0 = std::chrono::steady_clock::now();
     ctrl->Step(obs, &cmd, &diag);
     const auto t1 = std::chrono::steady_clock::now();
+    r.max_cpu_ms = std::max(r.max_cpu_ms, ThreadCpuMs() - c0);
     times_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     iters += diag.iterations;
     if (!IsSuccess(diag.status)) ++r.failures;
     if (diag.fallback_used) ++r.fallbacks;
+    if (diag.slack_max_m > 1e-6) ++r.slack_steps;
     r.max_slack_m = std::max(r.max_slack_m, diag.slack_max_m);
-    if (g_trace) {
+    if (trace) {
       std::fprintf(stderr, "t=%.1f ms=%.3f st=%s it=%d slack=%.3f a=", t, times_ms.back(), ToString(diag.status),
                    diag.iterations, diag.slack_max_m);
       for (double x : cmd.av_a_mps2) std::fprintf(stderr, "%.3f ", x);
@@ -121,7 +136,7 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
       std::fprintf(stderr, "hgap=%.2f %s\n", p[na - 1] - hp, diag.message.c_str());
     }
 
-    // Plant: (9) for the AVs, (2) and (10b) for the HV.
+    // Plant: (9) for the AVs; (2) and (10b) for the HV.
     const double hv_next = driver.Step(v[na - 1]);
     hp += T * hv;
     hv = hv_next;
@@ -135,80 +150,86 @@ Result Run(const Case& c, bool cold, const std::vector<std::pair<std::string, st
     for (int n = 1; n < na; ++n) r.min_av_gap_m = std::min(r.min_av_gap_m, p[n - 1] - p[n]);
     r.min_hv_gap_m = std::min(r.min_hv_gap_m, p[na - 1] - hp);
   }
-  r.steps = steps;
   double sum = 0, sq = 0;
   for (double x : times_ms) sum += x;
   r.mean_ms = sum / steps;
   for (double x : times_ms) sq += (x - r.mean_ms) * (x - r.mean_ms);
   r.std_ms = std::sqrt(sq / steps);
-  std::vector<double> sorted = times_ms;
-  std::sort(sorted.begin(), sorted.end());
-  r.p99_ms = sorted[static_cast<size_t>(std::ceil(0.99 * steps)) - 1];
-  r.max_ms = sorted.back();
+  std::sort(times_ms.begin(), times_ms.end());
+  r.p99_ms = times_ms[static_cast<size_t>(std::ceil(0.99 * steps)) - 1];
+  r.max_ms = times_ms.back();
   r.iters_mean = iters / steps;
   return r;
+}
+
+const char* Resolved(const Case& c) {
+  MpcConfig cfg;
+  cfg.horizon_steps = c.horizon;
+  if (c.formulation == "full") cfg.formulation = QpFormulation::kFull;
+  if (c.formulation == "condensed") cfg.formulation = QpFormulation::kCondensed;
+  return ToString(cfg.ResolvedFormulation());
+}
+
+int Usage() {
+  std::fprintf(stderr,
+               "usage: mpc_bench [--cases=paper|grid|all] [--case=N,NA] "
+               "[--formulation=auto|full|condensed|both] [--cold] [--trace] [--param key=value]...\n");
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string formulation = "default", cases = "all";
-  bool cold = false;
-  std::pair<int, int> single{0, 0};
-  std::vector<std::pair<std::string, std::string>> extra;
+  std::string formulation = "auto", cases = "all";
+  bool trace = false;
+  KeyValues extra;
+  std::vector<std::pair<int, int>> sizes;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--formulation=", 0) == 0) formulation = arg.substr(14);
-    else if (arg.rfind("--cases=", 0) == 0) cases = arg.substr(8);
-    else if (arg.rfind("--case=", 0) == 0) {
+    if (arg.rfind("--formulation=", 0) == 0) {
+      formulation = arg.substr(14);
+    } else if (arg.rfind("--cases=", 0) == 0) {
+      cases = arg.substr(8);
+    } else if (arg.rfind("--case=", 0) == 0) {
       const std::string nn = arg.substr(7);
-      single = {std::atoi(nn.c_str()), std::atoi(nn.substr(nn.find(',') + 1).c_str())};
-      cases = "single";
-    }
-    else if (arg == "--cold") cold = true;
-    else if (arg == "--trace") g_trace = true;
-    else if (arg == "--param" && i + 1 < argc) {
+      const size_t comma = nn.find(',');
+      if (comma == std::string::npos) return Usage();
+      sizes.emplace_back(std::atoi(nn.c_str()), std::atoi(nn.c_str() + comma + 1));
+      cases = "";
+    } else if (arg == "--cold") {
+      extra.emplace_back("warm_start", "false");
+    } else if (arg == "--trace") {
+      trace = true;
+    } else if (arg == "--param" && i + 1 < argc) {
       const std::string kv = argv[++i];
       const size_t eq = kv.find('=');
-      if (eq == std::string::npos) {
-        std::fprintf(stderr, "mpc_bench: --param expects key=value, got '%s'\n", kv.c_str());
-        return 2;
-      }
+      if (eq == std::string::npos) return Usage();
       extra.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else {
-      std::fprintf(stderr,
-                   "usage: mpc_bench [--formulation=full|condensed|both] [--cases=paper|grid|all] "
-                   "[--cold] [--param key=value]...\n");
-      return 2;
+      return Usage();
     }
   }
-  std::vector<std::string> forms;
-  if (formulation == "both") forms = {"full", "condensed"};
-  else if (formulation == "default") forms = {""};
-  else forms = {formulation};
-
-  std::vector<std::pair<int, int>> sizes;
-  if (cases == "single") sizes.push_back(single);
-  if (cases == "paper" || cases == "all") sizes.emplace_back(6, 2);
+  if (cases == "paper") sizes.emplace_back(6, 2);  // "all": the grid holds it
   if (cases == "grid" || cases == "all") {
     for (int n : {6, 20, 50}) {
       for (int na : {2, 5, 10}) sizes.emplace_back(n, na);
     }
   }
+  if (sizes.empty()) return Usage();
+  std::vector<std::string> forms = {formulation};
+  if (formulation == "both") forms = {"full", "condensed"};
 
-  std::printf("| N | N_a | formulation | mean ms | std ms | p99 ms | max ms | iters mean | failures | fallbacks "
-              "| min AV gap m | min HV gap m | max slack m |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| N | N_a | QP | mean ms | std ms | p99 ms | max ms | max CPU ms | iters | failures | fallbacks "
+              "| slack steps | max slack m | min AV gap m | min HV gap m |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [n, na] : sizes) {
     for (const std::string& f : forms) {
-      Case c{n, na, f};
-      auto params = extra;
-      if (f.empty()) c.formulation = "condensed";  // replaced below when default
+      const Case c{n, na, f};
       try {
-        Result r = Run(c, cold, params);
-        std::printf("| %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.1f | %d | %d | %.2f | %.2f | %.3f |\n", n, na,
-                    c.formulation.c_str(), r.mean_ms, r.std_ms, r.p99_ms, r.max_ms, r.iters_mean, r.failures,
-                    r.fallbacks, na > 1 ? r.min_av_gap_m : NAN, r.min_hv_gap_m, r.max_slack_m);
+        const Result r = Run(c, extra, trace);
+        std::printf("| %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.1f | %d | %d | %d | %.2f | %.2f | %.2f |\n",
+                    n, na, Resolved(c), r.mean_ms, r.std_ms, r.p99_ms, r.max_ms, r.max_cpu_ms, r.iters_mean, r.failures,
+                    r.fallbacks, r.slack_steps, r.max_slack_m, na > 1 ? r.min_av_gap_m : NAN, r.min_hv_gap_m);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mpc_bench: %s\n", e.what());
         return 1;

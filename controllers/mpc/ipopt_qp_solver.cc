@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
@@ -209,8 +208,6 @@ struct IpoptQpSolver::Impl {
 IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
-  if (const char* w = std::getenv("MIXSIM_WARM_MU")) impl_->options.warm_mu_init = std::atof(w);  // TEMP
-  if (const char* w = std::getenv("MIXSIM_WARM_PUSH")) impl_->options.warm_bound_push = std::atof(w);  // TEMP
   // No console journal: a controller never writes to stdout.
   impl_->app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
   impl_->tnlp = new QpTnlp(structure);
@@ -225,24 +222,18 @@ IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions
   o.SetStringValue("jac_c_constant", "yes");
   o.SetStringValue("jac_d_constant", "yes");
   o.SetStringValue("mehrotra_algorithm", "no");  // crashes in 3.11.9's restoration phase
-  if (const char* extra = std::getenv("MIXSIM_IPOPT_TUNE")) {  // TEMP tuning hook
-    std::string all(extra);
-    size_t pos = 0;
-    while (pos < all.size()) {
-      size_t end = all.find(',', pos);
-      if (end == std::string::npos) end = all.size();
-      const std::string kv = all.substr(pos, end - pos);
-      const size_t eq = kv.find('=');
-      const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-      if (!o.SetIntegerValue(k, std::atoi(v.c_str()), true, false) ||
-          std::to_string(std::atoi(v.c_str())) != v) {
-        char* e = nullptr;
-        const double d = std::strtod(v.c_str(), &e);
-        if (e && *e == 0) o.SetNumericValue(k, d); else o.SetStringValue(k, v);
-      }
-      pos = end + 1;
-    }
-  }
+  // MUMPS 5.5 costs ~70 us per call whatever the size (it recomputes its memory
+  // needs on every call), so the solve count is the price: skip the one
+  // refinement solve per iteration Ipopt makes by default; it still refines when
+  // the residual asks for it.
+  o.SetIntegerValue("min_refinement_steps", 0);
+  // Ipopt relaxes every bound by this factor times max(1, |bound|). A gap at step 2
+  // moves by T^2 = 0.01 m per m/s^2, so the default 1e-8 on a 10 m bound already
+  // shifts the accelerations by 1e-5: keep the relaxation well below tol.
+  o.SetNumericValue("bound_relax_factor", 1e-10);
+  // QAMD ordering: ~20 % faster than MUMPS' automatic choice at N = 50, N_a = 10,
+  // no different at N = 6 (mpc_bench).
+  o.SetIntegerValue("mumps_pivot_order", 6);
   // Skip reading ./ipopt.opt: a stray file in the working directory must not change results.
   impl_->initialized = impl_->app->Initialize("") == Ipopt::Solve_Succeeded;
 }

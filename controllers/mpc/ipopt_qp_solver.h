@@ -14,9 +14,11 @@ namespace mixsim {
 struct QpSolverOptions {
   double tol = 1e-6;
   int max_iter = 100;
-  // Barrier parameter when starting from a shifted previous solution: the
-  // multipliers are already near-complementary, so a large mu would only undo that.
-  double warm_mu_init = 1e-4;
+  // Barrier parameter when starting from a previous solution: its multipliers are
+  // already complementary to ~tol, and a larger mu only walks away from them first.
+  // Measured on the emergency-braking loop (mpc_bench): 1e-8 needs 1.5 iterations
+  // per step at N = 6, 1e-6 2.4, 1e-4 4.3.
+  double warm_mu_init = 1e-8;
   double warm_bound_push = 1e-6;
 };
 

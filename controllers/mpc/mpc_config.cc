@@ -13,7 +13,11 @@ std::array<double, 4> ReadFour(ParamReader* r, const char* key, const std::array
 }  // namespace
 
 const char* ToString(QpFormulation f) {
-  return f == QpFormulation::kFull ? "full" : "condensed";
+  switch (f) {
+    case QpFormulation::kFull: return "full";
+    case QpFormulation::kCondensed: return "condensed";
+    default: return "auto";
+  }
 }
 
 MpcConfig ReadMpcConfig(ParamReader* r) {
@@ -30,8 +34,11 @@ MpcConfig ReadMpcConfig(ParamReader* r) {
   c.tol = r->PositiveDouble("tol", c.tol);
   c.max_iter = static_cast<int>(r->Int("max_iter", c.max_iter, 1, 100000));
   c.warm_start = r->Bool("warm_start", c.warm_start);
-  const std::string form = r->Choice("formulation", ToString(c.formulation), {"full", "condensed"});
-  c.formulation = form == "full" ? QpFormulation::kFull : QpFormulation::kCondensed;
+  const std::string form =
+      r->Choice("formulation", ToString(c.formulation), {"auto", "full", "condensed"});
+  for (QpFormulation f : {QpFormulation::kAuto, QpFormulation::kFull, QpFormulation::kCondensed}) {
+    if (form == ToString(f)) c.formulation = f;
+  }
   c.arx_c = ReadFour(r, "arx_c", c.arx_c);
   c.arx_b = ReadFour(r, "arx_b", c.arx_b);
   c.fallback_time_gap_s = r->Double("fallback_time_gap_s", c.fallback_time_gap_s, 0.0);

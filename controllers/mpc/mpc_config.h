@@ -12,9 +12,15 @@
 namespace mixsim {
 
 enum class QpFormulation {
+  kAuto,       // condensed up to kCondensedMaxHorizon steps, full beyond
   kFull,       // states kept as variables, dynamics as sparse equalities
   kCondensed,  // states substituted out: accelerations and slacks only
 };
+
+// Measured with mpc_bench (emergency braking, N_a = 2..10): condensed is ~30 %
+// faster at N = 6, even at N = 20, and 2.5x slower at N = 50, where its dense
+// per-vehicle blocks make MUMPS' fronts large.
+inline constexpr int kCondensedMaxHorizon = 20;
 
 struct MpcConfig {
   int horizon_steps = 6;   // N
@@ -23,18 +29,21 @@ struct MpcConfig {
   double r_acc = 10.0;     // R in (17a): acceleration
   double q_dv = 0.0;       // speed increments (v_{i+1} - v_i)^2
   double q_da = 0.0;       // acceleration increments (acc_i - acc_{i-1})^2
-  // Cost per metre of AV-HV gap shortfall per step (L1 exact penalty on the slack
-  // of (17g)). 1e4 is above the gap multipliers seen on the paper's scenarios when
-  // the hard problem is feasible, so the slack stays 0 whenever it can (see
-  // platoon_qp.cc).
+  // Cost per metre of AV-HV gap shortfall per step: an L1 exact penalty on the
+  // slack of (17g), which leaves the optimum of the hard problem unchanged whenever
+  // the weight exceeds the gap's multiplier. Measured on the emergency-braking loop
+  // (mpc_bench --param slack_weight=...): 1e4, 1e5 and 1e6 give the identical
+  // closed loop (slack only where the hard problem has no solution), 1e3 already
+  // lets the HV run into the last AV; above 1e4 Ipopt needs more iterations
+  // (1e6: 2.6 per step against 1.5).
   double slack_weight = 1e4;
   // First predicted step i with gap constraints (17f)/(17g); p_1 is fixed by the
   // measured state, so i = 1 can only make the problem infeasible.
   int gap_from_step = 2;
   double tol = 1e-6;       // Ipopt tol
   int max_iter = 100;      // Ipopt max_iter
-  bool warm_start = true;  // start from the shifted previous solution
-  QpFormulation formulation = QpFormulation::kCondensed;
+  bool warm_start = true;  // start from the previous solution (held or shifted)
+  QpFormulation formulation = QpFormulation::kAuto;
   // (2): ARX coefficients of the HV prediction (17c).
   std::array<double, 4> arx_c = ArxCoefficients::Paper().c;
   std::array<double, 4> arx_b = ArxCoefficients::Paper().b;
@@ -44,6 +53,11 @@ struct MpcConfig {
   double fallback_brake_mps2 = 2.0;
 
   ArxCoefficients Arx() const { return ArxCoefficients{arx_c, arx_b}; }
+  // kAuto resolved for this horizon.
+  QpFormulation ResolvedFormulation() const {
+    if (formulation != QpFormulation::kAuto) return formulation;
+    return horizon_steps <= kCondensedMaxHorizon ? QpFormulation::kCondensed : QpFormulation::kFull;
+  }
 };
 
 // Reads the MpcConfig keys; the caller reads its own keys, then calls Finish().

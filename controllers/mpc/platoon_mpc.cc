@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -32,7 +30,7 @@ QpSolverOptions SolverOptions(const MpcConfig& cfg) {
 PlatoonMpc::PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg)
     : ctx_(Checked(ctx)), cfg_(cfg), qp_(ctx, cfg) {
   const QpStructure* solved = &qp_.structure();
-  if (cfg.formulation == QpFormulation::kCondensed) {
+  if (cfg.ResolvedFormulation() == QpFormulation::kCondensed) {
     condensed_ = std::make_unique<CondensedQp>(qp_.structure(), qp_.num_free());
     solved = &condensed_->structure();
   }
@@ -68,7 +66,6 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
       diag->message = why;
       if (obs.av_p_m.size() == cmd->av_a_mps2.size() && obs.av_v_mps.size() == cmd->av_a_mps2.size()) {
         ApplyFallback(obs, cmd, diag);
-        diag->message = why + "; " + diag->message;
       }
       return;
     }
@@ -103,8 +100,10 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   // short horizon the optimal plan is often nearly the same from step to step
   // (it keeps postponing the same manoeuvre), and then the held one is the closer.
   // The one with the better merit on this step's QP is used.
+  // A plan older than the horizon has nothing left to shift, and its multipliers
+  // describe another situation: a cold start then needs fewer iterations.
   QpIterate* start = &start_;
-  if (cfg_.warm_start && !iterate_.empty()) {
+  if (cfg_.warm_start && !iterate_.empty() && plan_age_ < cfg_.horizon_steps) {
     start_ = iterate_;
     RepairStart(obs, hv, &start_.x);
     shifted_ = iterate_;
@@ -131,13 +130,6 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   }
   std::copy(result_.iterate.x.begin(), result_.iterate.x.begin() + nz, x_full_.begin());
   AcceptSolution(obs, hv);
-  if (std::getenv("MIXSIM_DEBUG_PLAN")) {  // TEMP
-    std::fprintf(stderr, "plan k=%lld:", static_cast<long long>(obs.step));
-    for (double a : plan_.acc_mps2) std::fprintf(stderr, " %.3f", a);
-    std::fprintf(stderr, " | s:");
-    for (int j = qp_.num_free() - qp_.num_gap_steps(); j < qp_.num_free(); ++j) std::fprintf(stderr, " %.4f", result_.iterate.x[j]);
-    std::fprintf(stderr, "\n");
-  }
   std::swap(iterate_, result_.iterate);
 
   const int n = cfg_.horizon_steps;
