@@ -1,3 +1,4 @@
 # Benchmark programs (not tests): build in Release and run by hand, see each file's header.
 mixsim_add_bench(mpc_bench SOURCES mpc_bench.cc LIBS mixsim_mpc mixsim_models)
 mixsim_add_bench(gp_bench SOURCES gp_bench.cc LIBS mixsim_models)
+mixsim_add_bench(gp_mpc_bench SOURCES gp_mpc_bench.cc LIBS mixsim_sim)

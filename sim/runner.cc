@@ -20,8 +20,6 @@ LoadedController LoadController(const WorldSpec& world, const std::vector<std::s
   return lc;
 }
 
-namespace {
-
 std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world) {
   if (!world.driver.learned) return std::make_unique<ArxDriver>(world.driver.arx);
   GpDriverOptions o;
@@ -30,8 +28,6 @@ std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world) {
   o.seed = world.seed;
   return std::make_unique<GpDriver>(world.driver.learned, o);
 }
-
-}  // namespace
 
 RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,
                    const std::function<void(double)>& progress) {

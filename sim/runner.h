@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "models/driver_model.h"
 #include "sim/metrics.h"
 #include "sim/plugin_loader.h"
 #include "sim/world_spec.h"
@@ -19,6 +20,9 @@ namespace mixsim {
 // ConfigError (at controller.name for a plugin that cannot be loaded, at the
 // parameter for a bad one).
 LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs);
+
+// The world's human-driver model (ARX, or the learned ARX+GP), seeded by the world.
+std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world);
 
 struct RunResult {
   RunMetrics metrics;

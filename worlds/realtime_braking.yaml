@@ -16,7 +16,9 @@ platoon:
 hv:
   p0_m: -24
   v0_mps: 0
-  driver: {model: arx}
+  # The learned ARX+GP driver (eq. 10a) with the exact GP's mean, as the paper's simulations drove
+  # the HV; `{model: arx}` is eq. (2) alone. See docs/hv_model.md for how well each matches humans.
+  driver: {model: ../models/hv_hitl.yaml, gp: exact, mode: mean}
 
 reference:
   type: steps
@@ -31,6 +33,7 @@ controller:
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
+    gp_mpc: {model: ../models/hv_hitl.yaml, gp: fitc, p_def: 0.95}
 
 plant: {type: kinematic}
 

@@ -1,0 +1,91 @@
+// gp_mpc_bench: GP-MPC against the nominal MPC on the same observations.
+//
+//   gp_mpc_bench [WORLD] [--set key=value]...   (default worlds/emergency_braking.yaml)
+//
+// The world runs closed loop under gp_mpc. At every step the nominal MPC (a second
+// plugin instance, its command discarded) is given the very same observation, so both
+// controllers' per-step times come from one trajectory and one machine state: the
+// ratio is the cost of the GP work plus whatever the tightened QP changes in Ipopt.
+// Both plugins are loaded from the build tree, as `mixsim run` does.
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/kinematic_plant.h"
+#include "sim/metrics.h"
+#include "sim/runner.h"
+#include "sim/simulation.h"
+#include "sim/world_loader.h"
+
+namespace mixsim {
+namespace {
+
+class Shadowed final : public Controller {
+ public:
+  Shadowed(Controller* main, Controller* shadow) : main_(main), shadow_(shadow) {}
+  int PreviewSteps() const override { return std::max(main_->PreviewSteps(), shadow_->PreviewSteps()); }
+  void Step(const Observation& obs, Command* cmd, Diagnostics* diag) override {
+    Command c;
+    Diagnostics d;
+    auto t0 = std::chrono::steady_clock::now();
+    shadow_->Step(obs, &c, &d);
+    auto t1 = std::chrono::steady_clock::now();
+    main_->Step(obs, cmd, diag);
+    auto t2 = std::chrono::steady_clock::now();
+    shadow_s.push_back(std::chrono::duration<double>(t1 - t0).count());
+    main_s.push_back(std::chrono::duration<double>(t2 - t1).count());
+    shadow_iters += d.iterations;
+    main_iters += diag->iterations;
+  }
+  std::vector<double> main_s, shadow_s;
+  long main_iters = 0, shadow_iters = 0;
+
+ private:
+  Controller* main_;
+  Controller* shadow_;
+};
+
+void Row(const char* name, const TimingStats& t, double iters) {
+  std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.2f |\n", name, 1e3 * t.mean_s, 1e3 * t.max_s,
+              1e3 * t.std_s, 1e3 * t.p99_s, iters);
+}
+
+int Main(int argc, char** argv) {
+  std::string path = std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml";
+  std::vector<std::string> sets;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--set" && i + 1 < argc) {
+      sets.push_back(argv[++i]);
+    } else {
+      path = a;
+    }
+  }
+  const WorldSpec base = LoadWorld(path, sets);
+  const std::vector<std::string> dirs = {MIXSIM_PLUGIN_DIR};
+  const WorldSpec gw = base.WithController("gp_mpc");
+  const WorldSpec nw = base.WithController("nominal_mpc");
+  LoadedController gp = LoadController(gw, dirs);
+  LoadedController nom = LoadController(nw, dirs);
+  Shadowed both(gp.controller.get(), nom.controller.get());
+  KinematicPlant plant(gw, MakeDriver(gw));
+  Simulation sim(gw, &both, &plant);
+  MetricsCollector metrics;
+  RunToEnd(&sim, gw, {&metrics});
+  const double steps = static_cast<double>(both.main_s.size());
+  const TimingStats g = ComputeTimingStats(both.main_s), n = ComputeTimingStats(both.shadow_s);
+  std::printf("%s under gp_mpc (%zu steps; nominal_mpc shadowed on the same observations)\n\n",
+              base.name.c_str(), both.main_s.size());
+  std::printf("| controller | mean ms | max ms | std ms | p99 ms | iterations |\n|---|---:|---:|---:|---:|---:|\n");
+  Row("nominal_mpc", n, static_cast<double>(both.shadow_iters) / steps);
+  Row("gp_mpc", g, static_cast<double>(both.main_iters) / steps);
+  std::printf("\nGP-MPC / nominal mean time: %.3f (overhead %+.1f %%); paper Table IV: 1.046\n",
+              g.mean_s / n.mean_s, 100.0 * (g.mean_s / n.mean_s - 1.0));
+  return 0;
+}
+
+}  // namespace
+}  // namespace mixsim
+
+int main(int argc, char** argv) { return mixsim::Main(argc, argv); }
