@@ -25,3 +25,4 @@ mixsim_add_test(gp_train_test SOURCES models/gp_train_test.cc LIBS mixsim_models
 mixsim_add_test(hitl_data_test SOURCES models/hitl_data_test.cc LIBS mixsim_models)
 mixsim_add_test(hv_model_test SOURCES models/hv_model_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc_test.cc LIBS mixsim_gp_mpc)
+mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim)
