@@ -157,6 +157,51 @@ TEST_F(Cli, ValidateChecksWithoutRunning) {
   EXPECT_TRUE(Leftovers().empty());
 }
 
+// train -> evaluate -> a world driven by the trained model, on a small slice of the data.
+TEST_F(Cli, TrainEvaluateAndDriveWithTheModel) {
+  const std::string run = std::string(MIXSIM_SOURCE_DIR) + "/data/hitl/scenario2_driverRZ.csv";
+  const std::string model = (dir_ / "m.yaml").string();
+  const Result t = Mixsim("train --runs " + run + " --subsample 25 --restarts 1 --inducing 5 --out " + model);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("trained on 1 runs"), std::string::npos) << t.out;
+  const Result e = Mixsim("evaluate --model " + model + " --runs " + run + " --json " +
+                          (dir_ / "e.json").string());
+  ASSERT_EQ(e.code, 0) << e.out;
+  std::ifstream in(dir_ / "e.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  for (const char* key : {"\"runs\"", "\"pooled\"", "\"rmse_arx\"", "\"rmse_onestep_exact\"",
+                          "\"rmse_onestep_fitc\"", "\"rmse_rollout_exact\"", "\"rmse_rollout_fitc\"",
+                          "\"coverage_2sigma_exact\"", "\"coverage_2sigma_fitc\""}) {
+    EXPECT_NE(ss.str().find(key), std::string::npos) << key;
+  }
+  // Sampled mode: the same seed gives the same bytes, another seed other bytes.
+  std::string text = kAccWorld;
+  text.replace(text.find("hv: {p0_m: -30, v0_mps: 10}"), 27,
+               "hv: {p0_m: -30, v0_mps: 10, driver: {model: m.yaml, gp: fitc, mode: sample}}");
+  const std::string w = World("w.yaml", text);
+  auto traj = [&](const std::string& seed, const std::string& out) {
+    EXPECT_EQ(Mixsim("run " + w + " --quiet --set seed=" + seed + " --out " + (dir_ / out).string()).code, 0);
+    std::ifstream f(dir_ / out / "trajectory.csv");
+    std::stringstream b;
+    b << f.rdbuf();
+    return b.str();
+  };
+  const std::string a = traj("1", "s1"), b = traj("1", "s1b"), c = traj("2", "s2");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST_F(Cli, BadModelFileIsABadInputError) {
+  const std::string model = World("bad_model.yaml", "format: mixsim-hv-model\nversion: 9\n");
+  std::string text = kAccWorld;
+  text.replace(text.find("hv: {p0_m: -30, v0_mps: 10}"), 27,
+               "hv: {p0_m: -30, v0_mps: 10, driver: {model: bad_model.yaml}}");
+  const Result r = Mixsim("validate " + World("w.yaml", text));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad_model.yaml:2:10: version: expected 1, got 9"), std::string::npos) << r.out;
+}
+
 TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(Mixsim("").code, 2);
   EXPECT_EQ(Mixsim("frobnicate").code, 2);
