@@ -46,6 +46,7 @@ include(MixsimHelpers)
 add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(MIXSIM_BUILD_TESTS)

@@ -1,2 +1,2 @@
-add_executable(mixsim main.cc model_commands.cc)
-target_link_libraries(mixsim PRIVATE mixsim_sim CLI11::CLI11)
+add_executable(mixsim main.cc model_commands.cc render_command.cc)
+target_link_libraries(mixsim PRIVATE mixsim_sim mixsim_render CLI11::CLI11)

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/model_commands.h"
+#include "app/render_command.h"
 #include "sim/comparison.h"
 #include "sim/output.h"
 #include "sim/runner.h"
@@ -58,7 +59,7 @@ void AddCommon(CLI::App* cmd, CommonArgs* a) {
                   "Directory searched first for controller plugins (repeatable)");
 }
 
-int Run(const CommonArgs& a, std::string out_dir, bool force, bool quiet) {
+int Run(const CommonArgs& a, std::string out_dir, bool force, bool quiet, const VideoArgs& video) {
   const WorldSpec world = LoadWorld(a.world, a.sets);
   if (out_dir.empty()) out_dir = world.output.dir;
   OutputDirectory out(out_dir, force);  // refuses an existing directory before the run
@@ -68,9 +69,11 @@ int Run(const CommonArgs& a, std::string out_dir, bool force, bool quiet) {
     result = RunWorld(world, PluginSearchPath(a.plugin_dirs), [&](double f) { bar(f); });
   }
   for (const auto& [name, content] : result.files) out.Write(name, content);
+  const std::string clip = video.path.empty() ? "" : AddRunVideo(video, result.files, &out);
   out.Commit();
   if (!quiet) {
     std::cout << MetricsTable(world, result.metrics) << "  results in " << out_dir << "/\n";
+    if (!clip.empty()) std::cout << "  clip " << clip << "\n";
   }
   return 0;
 }
@@ -99,6 +102,7 @@ int Compare(const CommonArgs& a, const std::string& controllers_csv, std::string
     LoadController(worlds.back(), PluginSearchPath(a.plugin_dirs));
   }
   std::vector<ComparisonEntry> entries;
+  std::vector<std::pair<std::string, std::map<std::string, std::string>>> run_files;
   for (size_t i = 0; i < names.size(); ++i) {
     RunResult result;
     {
@@ -108,10 +112,13 @@ int Compare(const CommonArgs& a, const std::string& controllers_csv, std::string
     for (const auto& [file, content] : result.files) out.Write(names[i] + "/" + file, content);
     if (!quiet) std::cout << MetricsTable(worlds[i], result.metrics) << "\n";
     entries.push_back({names[i], result.metrics});
+    run_files.emplace_back(names[i], std::move(result.files));
   }
-  out.Write("comparison.json", ComparisonJson(world, entries));
+  const std::string json = ComparisonJson(world, entries);
+  out.Write("comparison.json", json);
   const std::string report = ComparisonMarkdown(world, entries);
   out.Write("report.md", report);
+  AddComparisonFigures(run_files, json, report, &out);
   out.Commit();
   if (!quiet) std::cout << report << "\nresults in " << out_dir << "/\n";
   return 0;
@@ -140,6 +147,21 @@ int Main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output directory (default: the world's output.dir)");
   run->add_flag("--force", force, "Replace an existing output directory");
   run->add_flag("--quiet", quiet, "Do not print the metrics table");
+
+  VideoArgs run_video;
+  AddVideoOptions(run, &run_video, false);
+
+  std::string render_dir;
+  VideoArgs render_video;
+  CLI::App* render = app.add_subcommand("render", "Render the clip of an existing run from its logs");
+  render->add_option("run_dir", render_dir, "Run directory")->required();
+  AddVideoOptions(render, &render_video, true);
+  render->add_flag("--quiet", quiet, "Do not print the clip's figures");
+
+  std::string plot_dir;
+  CLI::App* plot = app.add_subcommand("plot", "Write plots/*.png for a run or compare directory (gnuplot)");
+  plot->add_option("dir", plot_dir, "Run or compare directory")->required();
+  plot->add_flag("--quiet", quiet, "Do not list the files");
 
   CommonArgs cmp_args;
   std::string controllers = "nominal_mpc,gp_mpc";
@@ -192,7 +214,9 @@ int Main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (*run) return Run(run_args, out_dir, force, quiet);
+    if (*run) return Run(run_args, out_dir, force, quiet, run_video);
+    if (*render) return RenderCommand(render_dir, render_video, quiet);
+    if (*plot) return PlotCommand(plot_dir, quiet);
     if (*validate) return Validate(val_args);
     if (*train) return TrainCommand(train_args);
     if (*evaluate) return EvaluateCommand(eval_args);

@@ -17,3 +17,17 @@ endif()
 if(MIXSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+# render/: off-screen GL (OSMesa exports every GL entry point) and H.264 through FFmpeg.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+# Debian's libstb.so holds the stb implementations (truetype, image, image_write).
+find_library(STB_LIBRARY stb REQUIRED)
+# Bullet ships no usable CMake config on Debian (its config names a library that is not
+# installed): CMake's module, wrapped in an INTERFACE target.
+find_package(Bullet REQUIRED)
+if(NOT TARGET mixsim::bullet)
+  add_library(mixsim_bullet INTERFACE)
+  target_include_directories(mixsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+  target_link_libraries(mixsim_bullet INTERFACE ${BULLET_LIBRARIES})
+  add_library(mixsim::bullet ALIAS mixsim_bullet)
+endif()

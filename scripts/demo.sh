@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds the release preset and runs the emergency-braking
-# world. Extra arguments are passed to `mixsim run`.
+# Installs dependencies, builds the release preset, runs the emergency-braking world
+# with a clip and its plots, then compares the controllers (report.md, report.html and
+# overlaid plots). Extra arguments are passed to `mixsim run`.
 # Usage: scripts/demo.sh [mixsim run options...]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -8,7 +9,16 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup-deps.sh
 bash scripts/build.sh release
 
+mixsim=build/release/bin/mixsim
 out=results/emergency_braking
 # --force: mixsim refuses to overwrite an existing --out directory otherwise.
-build/release/bin/mixsim run worlds/emergency_braking.yaml --out "$out" --force "$@"
-echo "demo: results in $(pwd)/$out"
+# write_plan: the clip draws the HV's predicted band and the AVs' plans from plan.csv.
+"$mixsim" run worlds/emergency_braking.yaml --out "$out" --force --set output.write_plan=true \
+  --video clip.mp4 "$@"
+"$mixsim" plot "$out" --quiet
+"$mixsim" compare worlds/emergency_braking.yaml --out "${out}_compare" --force --quiet
+
+echo "demo: run results   $(pwd)/$out/"
+echo "demo: clip          $(pwd)/$out/clip.mp4"
+echo "demo: plots         $(pwd)/$out/plots/"
+echo "demo: comparison    $(pwd)/${out}_compare/report.html (and report.md, plots/)"

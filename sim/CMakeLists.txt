@@ -19,9 +19,15 @@ add_library(mixsim_sim STATIC
   sha256.cc
   runner.cc
   comparison.cc
+  bullet/presets.cc
+  bullet/drivetrain.cc
+  bullet/accel_controller.cc
+  bullet/physics_world.cc
+  bullet/bullet_plant.cc
 )
 add_dependencies(mixsim_sim mixsim_git_revision)
 target_include_directories(mixsim_sim PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(mixsim_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mixsim_sim PUBLIC mixsim_models mixsim_controller_api yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(mixsim_sim PUBLIC mixsim_models mixsim_controller_api yaml-cpp::yaml-cpp ${CMAKE_DL_LIBS}
+  PRIVATE mixsim::bullet)
 add_library(mixsim::sim ALIAS mixsim_sim)

@@ -45,6 +45,10 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   m_.min_gap_av_hv_m = inf;
   m_.min_gap_m.assign(world.NumAvs(), inf);
   colliding_.assign(world.NumAvs(), false);
+  m_.min_ttc_s.assign(world.NumAvs(), inf);
+  m_.max_decel_mps2.assign(world.NumAvs() + 1, 0.0);
+  m_.max_jerk_mps3.assign(world.NumAvs() + 1, 0.0);
+  have_prev_a_ = false;
   p0_ = s.av_p_m;
   p0_.push_back(s.hv_p_m);
   controller_times_.clear();
@@ -64,7 +68,13 @@ void MetricsCollector::Sample(const SimState& s) {
     }
     // Positions are front bumpers: the two bodies overlap once the gap is below
     // the length of the vehicle in front.
-    const bool hit = g[i] < world_->avs[i].length_m;
+    const bool hit = s.pair_contact.empty() ? g[i] < world_->avs[i].length_m : s.pair_contact[i];
+    const double v_front = s.av_v_mps[i];
+    const double v_back = i + 1 < n ? s.av_v_mps[i + 1] : s.hv_v_mps;
+    const double bumper_gap = g[i] - world_->avs[i].length_m;
+    if (v_back > v_front) {
+      m_.min_ttc_s[i] = std::min(m_.min_ttc_s[i], std::max(0.0, bumper_gap) / (v_back - v_front));
+    }
     if (hit && !colliding_[i]) ++m_.collisions;
     colliding_[i] = hit;
   }
@@ -72,6 +82,8 @@ void MetricsCollector::Sample(const SimState& s) {
 
 void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   Sample(before);
+  // The state at t_0 carries no realised acceleration yet.
+  if (before.step > 0) SampleAcceleration(before);
   const std::vector<double> g = Gaps(before);
   if (*std::min_element(g.begin(), g.end()) < world_->delta_m) ++steps_below_delta_;
   controller_times_.push_back(rec.controller_time_s);
@@ -80,8 +92,23 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   m_.slack_max_m = std::max(m_.slack_max_m, rec.diagnostics.slack_max_m);
 }
 
+void MetricsCollector::SampleAcceleration(const SimState& s) {
+  // States hold the acceleration realised over the period that ended at them.
+  std::vector<double> a = s.av_a_mps2;
+  a.push_back(s.hv_a_mps2);
+  for (size_t i = 0; i < a.size(); ++i) {
+    m_.max_decel_mps2[i] = std::max(m_.max_decel_mps2[i], -a[i]);
+    if (have_prev_a_) {
+      m_.max_jerk_mps3[i] = std::max(m_.max_jerk_mps3[i], std::abs(a[i] - prev_a_[i]) / world_->dt_s);
+    }
+  }
+  prev_a_ = std::move(a);
+  have_prev_a_ = true;
+}
+
 void MetricsCollector::OnEnd(const SimState& s) {
-  Sample(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
+  Sample(s);
+  SampleAcceleration(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
   m_.distance_m.clear();
   for (size_t i = 0; i < s.av_p_m.size(); ++i) m_.distance_m.push_back(s.av_p_m[i] - p0_[i]);
   m_.distance_m.push_back(s.hv_p_m - p0_.back());

@@ -21,7 +21,15 @@ struct RunMetrics {
   double min_gap_av_hv_m = 0.0;
   std::vector<double> min_gap_m;   // per consecutive pair, front to back
   double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ
-  int collisions = 0;              // events: a gap falling below the front vehicle's length
+  // Events: a gap falling below the front vehicle's length, or, on a plant with bodies
+  // (SimState::pair_contact), two chassis starting to touch.
+  int collisions = 0;
+  // Per consecutive pair: min over states of bumper gap / closing speed while closing
+  // (inf if never closing). Per vehicle (av1..avN, hv): the largest deceleration and
+  // the largest |jerk| from one period's acceleration to the next.
+  std::vector<double> min_ttc_s;
+  std::vector<double> max_decel_mps2;
+  std::vector<double> max_jerk_mps3;
   TimingStats controller_time;
   int solver_failures = 0;         // steps whose status was not a success
   int fallback_steps = 0;
@@ -44,11 +52,14 @@ class MetricsCollector final : public RunObserver {
 
  private:
   void Sample(const SimState& s);
+  void SampleAcceleration(const SimState& s);
 
   const WorldSpec* world_ = nullptr;
   RunMetrics m_;
   std::vector<double> p0_;
   std::vector<bool> colliding_;
+  std::vector<double> prev_a_;
+  bool have_prev_a_ = false;
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
 };

@@ -1,6 +1,8 @@
 #include "sim/output.h"
 
+#include <algorithm>
 #include <charconv>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,13 +59,22 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
-void TrajectoryLogger::OnStart(const WorldSpec& world, const SimState&) {
+void TrajectoryLogger::OnStart(const WorldSpec& world, const SimState& state) {
   world_ = &world;
   const std::vector<std::string> names = VehicleNames(world.NumAvs());
   csv_ = "t_s,v_ref_mps";
   for (const std::string& n : names) csv_ += "," + n + "_p_m," + n + "_v_mps," + n + "_a_mps2";
   for (size_t i = 1; i < names.size(); ++i) csv_ += ",gap_" + names[i - 1] + "_" + names[i] + "_m";
-  csv_ += ",solver_status,solver_iterations,fallback,slack_max_m\n";
+  csv_ += ",solver_status,solver_iterations,fallback,slack_max_m";
+  // Physics plants add their low level; the kinematic file keeps its columns.
+  telemetry_ = !state.telemetry.empty();
+  if (telemetry_) {
+    for (const std::string& n : names) {
+      csv_ += "," + n + "_a_cmd_mps2," + n + "_a_achieved_mps2," + n + "_throttle," + n + "_brake," +
+              n + "_gear," + n + "_engine_rpm";
+    }
+  }
+  csv_ += '\n';
   timing_ = "t_s,controller_time_s\n";
   plan_ = "t_s,vehicle,steps_ahead,p_m,std_m\n";
 }
@@ -90,6 +101,13 @@ void TrajectoryLogger::Row(const SimState& s, const StepRecord* rec) {
          FormatDouble(d.slack_max_m);
   } else {
     o += ",,,,";
+  }
+  if (telemetry_) {
+    for (const VehicleTelemetry& t : s.telemetry) {
+      o += ',' + FormatDouble(t.a_cmd_mps2) + ',' + FormatDouble(t.a_achieved_mps2) + ',' +
+           FormatDouble(t.throttle) + ',' + FormatDouble(t.brake) + ',' + std::to_string(t.gear) +
+           ',' + FormatDouble(t.engine_rpm);
+    }
   }
   o += '\n';
 }
@@ -133,6 +151,17 @@ std::string MetricsJson(const WorldSpec& world, const RunMetrics& m) {
       << JsonNum(m.min_gap_m[i - 1]);
   }
   o << "},\n";
+  const auto per = [&](const char* key, const std::vector<double>& v, bool pairs) {
+    o << "  \"" << key << "\": {";
+    for (size_t i = 0; i < v.size(); ++i) {
+      const std::string name = pairs ? names[i] + "_" + names[i + 1] : names[i];
+      o << (i ? ", " : "") << JsonStr(name) << ": " << JsonNum(v[i]);
+    }
+    o << "},\n";
+  };
+  per("min_ttc_s", m.min_ttc_s, true);
+  per("max_decel_mps2", m.max_decel_mps2, false);
+  per("max_jerk_mps3", m.max_jerk_mps3, false);
   o << "  \"time_below_delta_s\": " << JsonNum(m.time_below_delta_s) << ",\n";
   o << "  \"collisions\": " << m.collisions << ",\n";
   o << "  \"controller_time_s\": {\"mean\": " << JsonNum(m.controller_time.mean_s)
@@ -162,6 +191,8 @@ std::string ManifestJson(const WorldSpec& world, const ManifestInfo& info) {
   o << "],\n";
   o << "  \"world_name\": " << JsonStr(world.name) << ",\n";
   o << "  \"seed\": " << world.seed << ",\n";
+  // Plots draw the Δ line from here, so a run directory is plottable on its own.
+  o << "  \"delta_m\": " << JsonNum(world.delta_m) << ",\n";
   o << "  \"plant\": " << JsonStr(world.plant.type) << ",\n";
   o << "  \"controller\": {\"name\": " << JsonStr(info.controller_name)
     << ", \"version\": " << JsonStr(info.controller_version)
@@ -203,6 +234,17 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m) {
                 Fixed(m.time_below_delta_s, 1).c_str());
   o << line;
   std::snprintf(line, sizeof line, "  %-22s %12d\n", "collisions", m.collisions);
+  o << line;
+  const auto lowest = [](const std::vector<double>& v) {
+    return v.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(v.begin(), v.end());
+  };
+  const auto highest = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  std::snprintf(line, sizeof line, "  %-22s %12s\n", "min TTC [s]", Fixed(lowest(m.min_ttc_s), 2).c_str());
+  o << line;
+  std::snprintf(line, sizeof line, "  %-22s %12s   (max jerk %s m/s^3)\n", "max decel [m/s^2]",
+                Fixed(highest(m.max_decel_mps2), 2).c_str(), Fixed(highest(m.max_jerk_mps3), 1).c_str());
   o << line;
   std::snprintf(line, sizeof line, "  %-22s %12d   (fallback steps %d, max slack %.3f m)\n",
                 "solver failures", m.solver_failures, m.fallback_steps, m.slack_max_m);

@@ -29,6 +29,7 @@ class TrajectoryLogger final : public RunObserver {
   void Row(const SimState& s, const StepRecord* rec);
   const WorldSpec* world_ = nullptr;
   std::string csv_, timing_, plan_;
+  bool telemetry_ = false;  // the plant fills SimState::telemetry: log its columns
 };
 
 std::string MetricsJson(const WorldSpec& world, const RunMetrics& m);

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "sim/bullet/bullet_plant.h"
 #include "sim/kinematic_plant.h"
 #include "sim/output.h"
 #include "sim/simulation.h"
@@ -33,8 +34,13 @@ RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugi
                    const std::function<void(double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadedController lc = LoadController(world, plugin_dirs);
-  KinematicPlant plant(world, MakeDriver(world));
-  Simulation sim(world, lc.controller.get(), &plant);
+  std::unique_ptr<Plant> plant;
+  if (world.plant.type == "bullet") {
+    plant = std::make_unique<BulletPlant>(world, MakeDriver(world));
+  } else {
+    plant = std::make_unique<KinematicPlant>(world, MakeDriver(world));
+  }
+  Simulation sim(world, lc.controller.get(), plant.get());
   MetricsCollector metrics;
   TrajectoryLogger log;
   RunToEnd(&sim, world, {&metrics, &log}, progress);

@@ -9,6 +9,15 @@
 
 namespace mixsim {
 
+// What a physics plant knows about one vehicle's low level (empty on the kinematic plant).
+struct VehicleTelemetry {
+  double a_cmd_mps2 = 0.0;       // commanded (AV) or driver-desired (HV) over the last period
+  double a_achieved_mps2 = 0.0;  // realised over the last period
+  double throttle = 0.0, brake = 0.0;  // pedals in [0, 1] at the end of the period
+  int gear = 0;
+  double engine_rpm = 0.0;
+};
+
 struct SimState {
   std::int64_t step = 0;
   double t_s = 0.0;
@@ -18,6 +27,10 @@ struct SimState {
   double hv_a_mps2 = 0.0;         // over [t_{k-1}, t_k]
   History4 hv_v_hist_mps{};       // v^H_k .. v^H_{k-3}
   History4 last_av_v_hist_mps{};  // v^{N_a}_k .. v^{N_a}_{k-3}
+  std::vector<VehicleTelemetry> telemetry;  // av1..avN, hv; physics plants only
+  // Per consecutive pair (front to back): chassis bodies touching at t_k. Empty when
+  // the plant has no bodies; then a collision is a gap below the front vehicle's length.
+  std::vector<bool> pair_contact;
 };
 
 // What one control step did: the command it applied from t_k and how it was found.

@@ -250,6 +250,69 @@ void ReadPaper(const YAML::Node& node, const std::string& path, const Ctx& ctx, 
   }
 }
 
+VehicleParams ReadVehicleParams(const YAML::Node& parent, ParamReader& pr, const std::string& which,
+                                const std::string& path, const Ctx& ctx) {
+  const std::string preset_key = which + "_preset";
+  const std::string preset = pr.Choice(preset_key, which == "av" ? "lincoln_mkz_hybrid" : "jeep_grand_cherokee",
+                                       VehiclePresetNames());
+  VehicleParams v = VehiclePreset(preset);
+  if (!pr.Has(which)) return v;
+  pr.Use(which);
+  const std::string vpath = path + "." + which;
+  const Params vp = MapToParams(parent[which], vpath, ctx.src);
+  ParamReader r(vp);
+  v.mass_kg = r.PositiveDouble("mass_kg", v.mass_kg);
+  v.inertia_x_kgm2 = r.PositiveDouble("inertia_x_kgm2", v.inertia_x_kgm2);
+  v.inertia_y_kgm2 = r.PositiveDouble("inertia_y_kgm2", v.inertia_y_kgm2);
+  v.inertia_z_kgm2 = r.PositiveDouble("inertia_z_kgm2", v.inertia_z_kgm2);
+  v.cg_height_m = r.Double("cg_height_m", v.cg_height_m, 0.3, 1.2);
+  v.wheelbase_m = r.PositiveDouble("wheelbase_m", v.wheelbase_m);
+  v.cg_to_front_axle_m = r.Double("cg_to_front_axle_m", v.cg_to_front_axle_m, 0.0, v.wheelbase_m);
+  v.track_m = r.PositiveDouble("track_m", v.track_m);
+  v.front_overhang_m = r.Double("front_overhang_m", v.front_overhang_m, 0.0);
+  v.wheel_radius_m = r.PositiveDouble("wheel_radius_m", v.wheel_radius_m);
+  v.wheel_inertia_kgm2 = r.PositiveDouble("wheel_inertia_kgm2", v.wheel_inertia_kgm2);
+  v.drag_cd = r.Double("drag_cd", v.drag_cd, 0.0);
+  v.frontal_area_m2 = r.Double("frontal_area_m2", v.frontal_area_m2, 0.0);
+  v.rolling_resistance = r.Double("rolling_resistance", v.rolling_resistance, 0.0, 0.1);
+  v.suspension_stiffness = r.PositiveDouble("suspension_stiffness", v.suspension_stiffness);
+  v.tyre.mu = r.PositiveDouble("tyre_mu", v.tyre.mu);
+  v.brake.max_torque_nm = r.PositiveDouble("brake_max_torque_nm", v.brake.max_torque_nm);
+  v.brake.time_constant_s = r.PositiveDouble("brake_time_constant_s", v.brake.time_constant_s);
+  v.brake.rate_nm_per_s = r.PositiveDouble("brake_rate_nm_per_s", v.brake.rate_nm_per_s);
+  r.Finish();
+  return v;
+}
+
+void ReadPlant(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
+  const Params pp = MapToParams(node, path, ctx.src);
+  ParamReader pr(pp);
+  PlantSpec& ps = w->plant;
+  ps.type = pr.Choice("type", "kinematic", {"kinematic", "bullet"});
+  // The Bullet keys are accepted with either type, so `--set plant.type=...` switches
+  // a world between plants without editing it.
+  ps.physics_dt_s = pr.PositiveDouble("physics_dt_s", ps.physics_dt_s);
+  const double sub = w->dt_s / ps.physics_dt_s;
+  if (sub < 1.0 - 1e-9 || std::abs(sub - std::round(sub)) > 1e-6) {
+    pr.Fail("physics_dt_s", "expected a whole fraction of dt_s = " + Num(w->dt_s) + ", got " +
+                                Num(ps.physics_dt_s));
+  }
+  if (pr.Has("road")) {
+    pr.Use("road");
+    const Params rp = MapToParams(node["road"], path + ".road", ctx.src);
+    ParamReader rr(rp);
+    ps.road.grade_percent = rr.Double("grade_percent", 0.0, -30.0, 30.0);
+    ps.road.friction = rr.Double("friction", 1.0, 0.05, 1.5);
+    rr.Finish();
+  }
+  ps.av = ReadVehicleParams(node, pr, "av", path, ctx);
+  ps.hv = ReadVehicleParams(node, pr, "hv", path, ctx);
+  ps.kp_accel = pr.Double("kp_accel", ps.kp_accel, 0.0, 10.0);
+  ps.ki_accel = pr.Double("ki_accel", ps.ki_accel, 0.0, 100.0);
+  ps.hv_pedal_lag_s = pr.PositiveDouble("hv_pedal_lag_s", ps.hv_pedal_lag_s);
+  pr.Finish();
+}
+
 WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   WorldSpec w;
   const Params p = MapToParams(root, "", ctx.src);
@@ -288,10 +351,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   ReadController(root["controller"], "controller", ctx, &w);
   if (r.Has("plant")) {
     r.Use("plant");
-    const Params pp = MapToParams(root["plant"], "plant", ctx.src);
-    ParamReader pr(pp);
-    w.plant.type = pr.Choice("type", "kinematic", {"kinematic"});
-    pr.Finish();
+    ReadPlant(root["plant"], "plant", ctx, &w);
   }
   w.output.dir = "results/" + w.name;
   if (r.Has("output")) {

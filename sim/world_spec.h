@@ -13,6 +13,7 @@
 #include "controllers/api/controller.h"
 #include "models/arx.h"
 #include "models/hv_model.h"
+#include "sim/bullet/vehicle_params.h"
 #include "sim/reference.h"
 
 namespace mixsim {
@@ -52,8 +53,23 @@ struct ControllerSpec {
   std::set<std::string> no_inherit;
 };
 
+struct RoadSpec {
+  double grade_percent = 0.0;  // > 0 uphill; the road is straight and flat otherwise
+  double friction = 1.0;       // scales each tyre's peak mu (1 = dry asphalt)
+};
+
 struct PlantSpec {
-  std::string type = "kinematic";
+  std::string type = "kinematic";  // kinematic | bullet
+  // Bullet only (docs/worlds.md): the physics step, a whole fraction of dt_s.
+  double physics_dt_s = 0.001;
+  RoadSpec road;
+  VehicleParams av = VehiclePreset("lincoln_mkz_hybrid");
+  VehicleParams hv = VehiclePreset("jeep_grand_cherokee");
+  // Low-level control: PI on the acceleration error (per unit mass), and the HV
+  // driver's pedal reaction lag.
+  double kp_accel = 0.5;
+  double ki_accel = 2.0;
+  double hv_pedal_lag_s = 0.25;
 };
 
 struct OutputSpec {

@@ -50,7 +50,7 @@ Params MapToParams(const YAML::Node& node, const std::string& key_path, const Ya
                               std::to_string(seen.key_mark.line));
       }
     }
-    const YAML::Node& v = it->second;
+    const YAML::Node v = it->second;  // by value: the iterator yields a temporary pair
     if (v.IsScalar()) {
       e.kind = ParamKind::kScalar;
       e.values = {ScalarText(v)};

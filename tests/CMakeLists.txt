@@ -26,3 +26,12 @@ mixsim_add_test(hitl_data_test SOURCES models/hitl_data_test.cc LIBS mixsim_mode
 mixsim_add_test(hv_model_test SOURCES models/hv_model_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc_test.cc LIBS mixsim_gp_mpc)
 mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim)
+mixsim_add_test(drivetrain_test SOURCES sim/drivetrain_test.cc LIBS mixsim_sim)
+mixsim_add_test(bullet_plant_test SOURCES sim/bullet_plant_test.cc LIBS mixsim_sim)
+# render/: tests that draw with OSMesa carry the osmesa label (ctest -LE osmesa skips them).
+mixsim_add_test(scene_renderer_test SOURCES render/scene_renderer_test.cc LIBS mixsim_render LABELS osmesa)
+mixsim_add_test(clip_test SOURCES render/clip_test.cc LIBS mixsim_render LABELS osmesa)
+mixsim_add_test(plots_test SOURCES render/plots_test.cc LIBS mixsim_render)
+mixsim_add_test(render_cli_test SOURCES render/render_cli_test.cc LIBS mixsim_render LABELS osmesa)
+add_dependencies(render_cli_test mixsim)
+mixsim_add_test(metrics_test SOURCES sim/metrics_test.cc LIBS mixsim_sim)

@@ -1,0 +1,176 @@
+#include "render/plots.h"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "render/run_log.h"
+
+namespace mixsim::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Same hues as the renderer: AVs in blues, the HV in orange.
+std::string VehicleColour(size_t v, size_t n) {
+  static const char* av[] = {"#1a4dbf", "#2f8fe8", "#58b4d8", "#7d6bd6", "#3a5f7f"};
+  return v + 1 == n ? "#f07f1a" : av[v % 5];
+}
+
+std::string Quote(const std::string& s) {  // a gnuplot single-quoted string
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+
+struct Series {
+  std::string file, column, title, colour;
+  int dash = 1;
+  std::string using_expr;  // replaces "t_s":"column" when set
+  double lw = 2;
+  bool points = false;  // for series with gaps in every row (a line would break at each)
+};
+
+Series Column(const std::string& file, const std::string& column, const std::string& title,
+              const std::string& colour, int dash) {
+  Series s;
+  s.file = file;
+  s.column = column;
+  s.title = title;
+  s.colour = colour;
+  s.dash = dash;
+  return s;
+}
+
+std::string Figure(const std::string& png, const std::string& title, const std::string& ylabel,
+                   const std::vector<Series>& series, double hline, const std::string& hline_title,
+                   const std::string& yrange = "") {
+  std::ostringstream g;
+  g << "set output " << Quote(png) << "\n";
+  g << (yrange.empty() ? "set autoscale y\n" : "set yrange " + yrange + "\n");
+  g << "set title " << Quote(title) << "\nset xlabel 'time [s]'\nset ylabel " << Quote(ylabel) << "\n";
+  g << "plot ";
+  for (size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    g << (i ? ", \\\n     " : "") << Quote(s.file) << " using "
+      << (s.using_expr.empty() ? "\"t_s\":\"" + s.column + "\"" : s.using_expr) << (s.points ? " with points pt 7 ps 0.3" : " with lines") << " lw " << s.lw << " lc rgb "
+      << Quote(s.colour) << " dt " << s.dash << " title " << Quote(s.title);
+  }
+  if (hline > 0) g << ", \\\n     " << hline << " with lines lw 1.5 lc rgb '#c00000' dt 2 title " << Quote(hline_title);
+  g << "\n";
+  return g.str();
+}
+
+void RunGnuplot(const std::string& script, const fs::path& out_dir) {
+  const fs::path file = out_dir / ".plots.gp";
+  std::ofstream(file) << script;
+  const std::string cmd = "gnuplot " + Quote(file.string()) + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("plots: cannot start gnuplot");
+  std::string out;
+  std::array<char, 4096> buf{};
+  for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  const int status = pclose(p);
+  fs::remove(file);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("plots: gnuplot failed" +
+                             std::string(WIFEXITED(status) && WEXITSTATUS(status) == 127
+                                             ? " (not installed? apt-get install gnuplot-nox)"
+                                             : "") +
+                             ": " + out);
+  }
+}
+
+std::string Header(const PlotOptions& o) {
+  return "set terminal pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) +
+         " noenhanced font 'DejaVu Sans,11' linewidth 1\nset datafile separator comma\nset grid\nset key outside right top\n";
+}
+
+}  // namespace
+
+std::vector<std::string> ComparisonControllers(const std::string& compare_dir) {
+  std::ifstream in(fs::path(compare_dir) / "comparison.json");
+  std::vector<std::string> names;
+  // comparison.json is ours: each controller is a top-level key on a line of its own.
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("  \"", 0) != 0) continue;
+    const std::string name = l.substr(3, l.find('"', 3) - 3);
+    if (name != "time_ratio" && fs::exists(fs::path(compare_dir) / name / "trajectory.csv")) names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> WritePlots(const std::string& dir, const std::string& out_dir, const PlotOptions& o) {
+  const fs::path out(out_dir);
+  fs::create_directories(out);
+  const bool compare = fs::exists(fs::path(dir) / "comparison.json");
+  std::vector<std::string> runs = compare ? ComparisonControllers(dir) : std::vector<std::string>{""};
+  if (compare && runs.empty()) throw std::runtime_error(dir + ": comparison.json names no run directory");
+  std::vector<RunLog> logs;
+  for (const std::string& r : runs) logs.push_back(LoadRunLog((fs::path(dir) / r).string()));
+  const std::vector<std::string>& veh = logs.front().vehicles;
+  const size_t n = veh.size();
+  const double delta = logs.front().delta_m;
+  const std::string name = logs.front().world_name.empty() ? "run" : logs.front().world_name;
+
+  std::vector<Series> speeds, positions, gaps, accs;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / "trajectory.csv").string();
+    const std::string suffix = compare ? " (" + runs[r] + ")" : "";
+    const int dash = static_cast<int>(r % 5) + 1;
+    if (r == 0) speeds.push_back(Column(csv, "v_ref_mps", "reference", "#000000", 3));
+    for (size_t v = 0; v < n; ++v) {
+      speeds.push_back(Column(csv, veh[v] + "_v_mps", veh[v] + suffix, VehicleColour(v, n), dash));
+      positions.push_back(Column(csv, veh[v] + "_p_m", veh[v] + suffix, VehicleColour(v, n), dash));
+      if (v + 1 < n) {
+        accs.push_back(Column(csv, veh[v] + "_a_mps2", veh[v] + suffix, VehicleColour(v, n), dash));
+        gaps.push_back(Column(csv, "gap_" + veh[v] + "_" + veh[v + 1] + "_m", veh[v] + "-" + veh[v + 1] + suffix,
+                              VehicleColour(v + 1, n), dash));
+      }
+    }
+  }
+  // With the HV's predicted σ logged (gp_mpc with output.write_plan), the gap figure
+  // also shows Δ + 2σ of the one-step-ahead prediction: the margin the band in the
+  // clip shows, close to gp_mpc's tightened bound Δ + Φ⁻¹(p_def)σ (p_def is not in
+  // the logs, so 2σ, i.e. p = 0.977, stands in).
+  for (size_t r = 0; r < runs.size() && delta > 0; ++r) {
+    bool has_std = false;
+    for (const auto& plan : logs[r].plans) {
+      if (plan.size() == n && !plan[n - 1].std_m.empty() && plan[n - 1].std_m[0] > 0) has_std = true;
+    }
+    if (!has_std) continue;
+    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / "plan.csv").string();
+    Series s = Column(csv, "", "Δ + 2σ, HV one step ahead" + (compare ? " (" + runs[r] + ")" : ""), "#c00000",
+                      static_cast<int>(r % 5) + 1);
+    s.using_expr = "1:((strcol(2) eq " + Quote(veh[n - 1]) + " && $3 == 1) ? " + std::to_string(delta) + " + 2 * $5 : NaN)";
+    s.lw = 1;
+    s.points = true;
+    gaps.push_back(s);
+  }
+  const std::string what = compare ? name + ": controllers compared" : name + (logs.front().controller.empty() ? "" : ", " + logs.front().controller);
+  std::vector<std::string> files;
+  std::string script = Header(o);
+  auto add = [&](const std::string& file, const std::string& title, const std::string& ylabel,
+                 const std::vector<Series>& s, double hline, const std::string& yrange = "") {
+    files.push_back((out / file).string());
+    script += Figure(files.back(), title + " (" + what + ")", ylabel, s, hline, "Δ", yrange);
+  };
+  add("speeds.png", "Speeds", "speed [m/s]", speeds, 0);
+  add("positions.png", "Positions", "position [m]", positions, 0);
+  add("gaps.png", "Inter-vehicle gaps", "gap [m]", gaps, delta);
+  add("accelerations.png", "AV accelerations", "acceleration [m/s²]", accs, 0);
+  // The paper's gap figures are about the last metres above Δ, invisible at full scale.
+  if (delta > 0) {
+    add("gaps_near_delta.png", "Gaps near Δ", "gap [m]", gaps, delta,
+        "[" + std::to_string(delta - 3) + ":" + std::to_string(delta + 6) + "]");
+  }
+  RunGnuplot(script, out);
+  return files;
+}
+
+}  // namespace mixsim::render

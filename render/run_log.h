@@ -1,0 +1,54 @@
+// A run's logs as the renderer needs them, parsed from the files a run writes
+// (trajectory.csv, plan.csv, timing.csv, manifest.json). Read-only: nothing here
+// can change a logged number.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mixsim::render {
+
+struct LogRow {
+  double t_s = 0.0, v_ref_mps = 0.0;
+  std::vector<double> p_m, v_mps, a_mps2;  // per vehicle, AVs leader first then the HV
+  std::vector<double> gap_m;               // gap_m[i]: vehicle i to vehicle i+1
+};
+
+// One vehicle's plan from one control step: positions 1..N steps ahead.
+struct PlanTrack {
+  std::vector<double> p_m, std_m;
+};
+
+struct RunLog {
+  std::vector<std::string> vehicles;  // av1, av2, ..., hv
+  std::vector<LogRow> rows;           // 10 Hz (the world's dt_s)
+  // plans[k][v]: the plan made at rows[k].t_s for vehicle v (empty when not logged).
+  std::vector<std::vector<PlanTrack>> plans;
+  std::vector<double> controller_time_s;  // per row; NaN when missing
+  std::string controller, world_name;
+  double delta_m = 0.0;  // 0 when the manifest predates delta_m
+
+  double EndTime() const { return rows.empty() ? 0.0 : rows.back().t_s; }
+};
+
+// The state drawn in one frame: log rows interpolated to `t_s`, plans and solve time
+// from the last control step at or before it.
+struct FrameState {
+  double t_s = 0.0;
+  std::vector<std::string> vehicles;
+  std::vector<double> p_m, v_mps, gap_m;
+  const std::vector<PlanTrack>* plan = nullptr;
+  double controller_time_s = 0.0;
+  std::string controller;
+  double delta_m = 0.0;
+};
+
+// `files` maps file name to content, as RunResult::files does. Throws
+// std::runtime_error naming the file and line on a malformed log.
+RunLog ParseRunLog(const std::map<std::string, std::string>& files);
+RunLog LoadRunLog(const std::string& run_dir);
+
+FrameState FrameAt(const RunLog& log, double t_s);
+
+}  // namespace mixsim::render

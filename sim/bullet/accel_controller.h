@@ -1,0 +1,31 @@
+// Low-level longitudinal control: an acceleration target becomes throttle or brake
+// by feed-forward (equivalent mass times target plus the road load the drivetrain
+// computes) and a PI loop on the acceleration error, saturated to the pedals with
+// conditional-integration anti-windup. Runs at the physics rate.
+#pragma once
+
+#include "sim/bullet/drivetrain.h"
+
+namespace mixsim {
+
+struct Pedals {
+  double throttle = 0.0, brake = 0.0;
+};
+
+class AccelController {
+ public:
+  // Gains per unit mass: kp in (m/s^2)/(m/s^2), ki in 1/s acting on the integrated
+  // acceleration error (a speed error).
+  AccelController(const VehicleParams& p, double grade_rad, double kp, double ki);
+  void Reset(double v_mps);
+  Pedals Step(double a_target_mps2, double v_mps, double dt_s, const Drivetrain& d);
+
+ private:
+  VehicleParams p_;
+  double grade_rad_, kp_, ki_;
+  double v_prev_ = 0.0;
+  double a_filt_ = 0.0;
+  double integ_mps_ = 0.0;  // integral of (target - measured acceleration)
+};
+
+}  // namespace mixsim

@@ -1,0 +1,114 @@
+#include "sim/bullet/bullet_plant.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mixsim {
+namespace {
+constexpr double kHvSpeedGain = 1.0;  // 1/s: the driver closes a speed error in ~1 s
+}  // namespace
+
+BulletPlant::BulletPlant(const WorldSpec& world, std::unique_ptr<DriverModel> driver)
+    : world_(world), driver_(std::move(driver)) {
+  substeps_ = static_cast<int>(std::llround(world.dt_s / world.plant.physics_dt_s));
+}
+
+BulletPlant::~BulletPlant() = default;
+
+void BulletPlant::Observe(SimState* s) const {
+  const int n = world_.NumAvs();
+  for (int i = 0; i < n; ++i) {
+    s->av_p_m[i] = physics_->FrontX(i);
+    s->av_v_mps[i] = physics_->Speed(i);
+  }
+  s->hv_p_m = physics_->FrontX(n);
+  s->hv_v_mps = physics_->Speed(n);
+  for (int i = 0; i <= n; ++i) {
+    VehicleTelemetry& t = s->telemetry[i];
+    t.throttle = physics_->throttle(i);
+    t.brake = physics_->brake(i);
+    t.gear = physics_->drivetrain(i).gear();
+    t.engine_rpm = physics_->drivetrain(i).engine_rpm();
+  }
+  s->pair_contact.assign(n, false);
+  for (int i = 0; i < n; ++i) s->pair_contact[i] = physics_->Touching(i, i + 1);
+}
+
+void BulletPlant::Reset(SimState* s) {
+  const int n = world_.NumAvs();
+  const PlantSpec& ps = world_.plant;
+  physics_ = std::make_unique<PhysicsWorld>(ps.road, ps.physics_dt_s);
+  control_.clear();
+  for (int i = 0; i <= n; ++i) {
+    const bool hv = i == n;
+    VehicleParams p = hv ? ps.hv : ps.av;
+    // The world's vehicle length is the one gaps and collisions are judged by.
+    const VehicleSpec& spec = hv ? world_.hv : world_.avs[i];
+    p.length_m = spec.length_m;
+    physics_->AddVehicle(p, spec.p0_m, spec.v0_mps);
+    control_.emplace_back(p, physics_->grade_rad(), ps.kp_accel, ps.ki_accel);
+    control_.back().Reset(spec.v0_mps);
+  }
+  s->step = 0;
+  s->t_s = 0.0;
+  s->av_p_m.resize(n);
+  s->av_v_mps.resize(n);
+  s->av_a_mps2.assign(n, 0.0);
+  s->hv_a_mps2 = 0.0;
+  s->telemetry.assign(n + 1, VehicleTelemetry{});
+  Observe(s);
+  s->hv_v_hist_mps.fill(world_.hv.v0_mps);
+  s->last_av_v_hist_mps.fill(world_.avs.back().v0_mps);
+  driver_->Reset(world_.hv.v0_mps, world_.avs.back().v0_mps);
+  hv_a_lagged_ = 0.0;
+  hv_v_desired_prev_ = world_.hv.v0_mps;
+}
+
+void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
+  const double T = world_.dt_s;
+  const VehicleLimits& lim = world_.limits;
+  const int n = world_.NumAvs();
+  applied->av_a_mps2.resize(n);
+  // The driver model runs on its own past speeds, so its desired speed can leave the
+  // Jeep's real one behind (the learned driver asks for > 4 m/s^2 at launch, the Jeep
+  // gives ~2.3 above 15 m/s). Following it as a speed trajectory, the driver's own
+  // acceleration plus a gentle pull towards it, keeps the lagged pedal loop damped;
+  // a dead-beat (v_desired - v) / T would give a loop gain of T^-1 * lag = 2.5 and ring.
+  const double hv_v_desired = driver_->Step(s->av_v_mps[n - 1]);
+  const double hv_a_desired = (hv_v_desired - hv_v_desired_prev_) / T;
+  const double hv_v_desired_start = hv_v_desired_prev_;
+  hv_v_desired_prev_ = hv_v_desired;
+  std::vector<double> target(n + 1);
+  for (int i = 0; i < n; ++i) {
+    target[i] = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
+    applied->av_a_mps2[i] = target[i];
+  }
+  std::vector<double> v0(s->av_v_mps);
+  v0.push_back(s->hv_v_mps);
+  const double dt = world_.plant.physics_dt_s;
+  const double lag = std::min(1.0, dt / world_.plant.hv_pedal_lag_s);
+  for (int k = 0; k < substeps_; ++k) {
+    const double v_desired_now = hv_v_desired_start + hv_a_desired * dt * (k + 1);
+    const double hv_a_wanted = hv_a_desired + kHvSpeedGain * (v_desired_now - physics_->Speed(n));
+    hv_a_lagged_ += (hv_a_wanted - hv_a_lagged_) * lag;
+    target[n] = hv_a_lagged_;
+    for (int i = 0; i <= n; ++i) {
+      const Pedals pd = control_[i].Step(target[i], physics_->Speed(i), dt, physics_->drivetrain(i));
+      physics_->SetPedals(i, pd.throttle, pd.brake);
+    }
+    physics_->Step();
+  }
+  Observe(s);
+  for (int i = 0; i < n; ++i) s->av_a_mps2[i] = (s->av_v_mps[i] - v0[i]) / T;
+  s->hv_a_mps2 = (s->hv_v_mps - v0[n]) / T;
+  for (int i = 0; i <= n; ++i) {
+    s->telemetry[i].a_cmd_mps2 = i < n ? target[i] : hv_a_desired;
+    s->telemetry[i].a_achieved_mps2 = i < n ? s->av_a_mps2[i] : s->hv_a_mps2;
+  }
+  PushHistory(&s->hv_v_hist_mps, s->hv_v_mps);
+  PushHistory(&s->last_av_v_hist_mps, s->av_v_mps[n - 1]);
+  s->step += 1;
+  s->t_s = static_cast<double>(s->step) * T;
+}
+
+}  // namespace mixsim

@@ -1,0 +1,121 @@
+// The rendering commands as a user runs them, and the rule that rendering never
+// changes a logged number.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "render/png_image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+Result Mixsim(const std::string& args) {
+  const std::string cmd = std::string(MIXSIM_BIN_DIR) + "/mixsim " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+constexpr const char* kAccWorld = R"(dt_s: 0.1
+duration_s: 3
+platoon:
+  avs: [{p0_m: 0, v0_mps: 10}, {p0_m: -15, v0_mps: 10}]
+hv: {p0_m: -30, v0_mps: 10}
+reference: {type: steps, initial_mps: 10}
+controller: {name: acc}
+)";
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("mixsim_render_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    world_ = (dir_ / "w.yaml").string();
+    std::ofstream(world_) << kAccWorld;
+  }
+  fs::path dir_;
+  std::string world_;
+};
+
+TEST_F(RenderCli, VideoDoesNotChangeTheLogs) {
+  ASSERT_EQ(Mixsim("run " + world_ + " --quiet --out " + (dir_ / "plain").string()).code, 0);
+  const Result r = Mixsim("run " + world_ + " --quiet --out " + (dir_ / "video").string() +
+                          " --video clip.mp4 --fps 10 --size 160x96");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(Read(dir_ / "video" / "trajectory.csv"), Read(dir_ / "plain" / "trajectory.csv"));
+  EXPECT_FALSE(Read(dir_ / "plain" / "trajectory.csv").empty());
+  EXPECT_GT(fs::file_size(dir_ / "video" / "clip.mp4"), 0u);
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "clip.mp4"));
+}
+
+TEST_F(RenderCli, RenderAndPlotAnExistingRun) {
+  const std::string run = (dir_ / "run").string();
+  ASSERT_EQ(Mixsim("run " + world_ + " --quiet --out " + run).code, 0);
+  const std::string before = Read(dir_ / "run" / "trajectory.csv");
+  const Result r = Mixsim("render " + run + " --video " + (dir_ / "side.mp4").string() +
+                          " --camera side --size 160x96 --fps 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("31 frames (3.1 s at 10 fps)"), std::string::npos) << r.out;
+  const Result p = Mixsim("plot " + run);
+  ASSERT_EQ(p.code, 0) << p.out;
+  EXPECT_EQ(mixsim::render::PngSize((dir_ / "run" / "plots" / "gaps.png").string()), std::make_pair(1000, 560));
+  EXPECT_EQ(Read(dir_ / "run" / "trajectory.csv"), before);
+}
+
+TEST_F(RenderCli, BadCameraIsAUsageError) {
+  const Result r = Mixsim("render " + dir_.string() + " --video x.mp4 --camera top");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--camera"), std::string::npos) << r.out;
+}
+
+TEST_F(RenderCli, NotARunDirectoryIsBadInput) {
+  const std::string d = (dir_ / "empty").string();
+  fs::create_directories(d);
+  Result r = Mixsim("render " + d + " --video " + (dir_ / "x.mp4").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, d + ": not a run directory (no trajectory.csv)\n");
+  EXPECT_FALSE(fs::exists(dir_ / "x.mp4"));
+  r = Mixsim("plot " + d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, d + ": expected a run directory (trajectory.csv) or a compare directory (comparison.json and "
+                       "its runs), got neither\n");
+}
+
+TEST_F(RenderCli, CompareWritesASelfContainedReport) {
+  const std::string out = (dir_ / "cmp").string();
+  const Result r = Mixsim("compare " + world_ + " --quiet --controllers acc --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string html = Read(dir_ / "cmp" / "report.html");
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"plots/"), std::string::npos);  // nothing outside the page
+  EXPECT_TRUE(fs::exists(dir_ / "cmp" / "plots" / "speeds.png"));
+}
+
+}  // namespace
