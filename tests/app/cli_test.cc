@@ -1,8 +1,8 @@
 // The mixsim executable as a user runs it: exit codes, messages, and that a failed
 // run leaves no output behind.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
+
+#include "tests/app/mixsim_process.h"
 
 #include <array>
 #include <cstdio>
@@ -15,22 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result Mixsim(const std::string& args) {
-  const std::string cmd = std::string(MIXSIM_BIN_DIR) + "/mixsim " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using mixsim::testing::Mixsim;
+using mixsim::testing::Result;
 
 class Cli : public ::testing::Test {
  protected:
@@ -167,13 +153,11 @@ TEST_F(Cli, TrainEvaluateAndDriveWithTheModel) {
   const Result e = Mixsim("evaluate --model " + model + " --runs " + run + " --json " +
                           (dir_ / "e.json").string());
   ASSERT_EQ(e.code, 0) << e.out;
-  std::ifstream in(dir_ / "e.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string json = mixsim::testing::ReadFile(dir_ / "e.json");
   for (const char* key : {"\"runs\"", "\"pooled\"", "\"rmse_arx\"", "\"rmse_onestep_exact\"",
                           "\"rmse_onestep_fitc\"", "\"rmse_rollout_exact\"", "\"rmse_rollout_fitc\"",
                           "\"coverage_2sigma_exact\"", "\"coverage_2sigma_fitc\""}) {
-    EXPECT_NE(ss.str().find(key), std::string::npos) << key;
+    EXPECT_NE(json.find(key), std::string::npos) << key;
   }
   // Sampled mode: the same seed gives the same bytes, another seed other bytes.
   std::string text = kAccWorld;
@@ -182,10 +166,7 @@ TEST_F(Cli, TrainEvaluateAndDriveWithTheModel) {
   const std::string w = World("w.yaml", text);
   auto traj = [&](const std::string& seed, const std::string& out) {
     EXPECT_EQ(Mixsim("run " + w + " --quiet --set seed=" + seed + " --out " + (dir_ / out).string()).code, 0);
-    std::ifstream f(dir_ / out / "trajectory.csv");
-    std::stringstream b;
-    b << f.rdbuf();
-    return b.str();
+    return mixsim::testing::ReadFile(dir_ / out / "trajectory.csv");
   };
   const std::string a = traj("1", "s1"), b = traj("1", "s1b"), c = traj("2", "s2");
   EXPECT_EQ(a, b);
@@ -212,14 +193,8 @@ TEST_F(Cli, SameWorldGivesByteIdenticalFiles) {
   const std::string w = World("w.yaml", kAccWorld);
   ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "a").string()).code, 0);
   ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "b").string()).code, 0);
-  auto read = [](const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   for (const char* f : {"trajectory.csv", "manifest.json"}) {
-    EXPECT_EQ(read(dir_ / "a" / f), read(dir_ / "b" / f)) << f;
+    EXPECT_EQ(mixsim::testing::ReadFile(dir_ / "a" / f), mixsim::testing::ReadFile(dir_ / "b" / f)) << f;
   }
 }
 

@@ -1,8 +1,8 @@
 // The rendering commands as a user runs them, and the rule that rendering never
 // changes a logged number.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
+
+#include "tests/app/mixsim_process.h"
 
 #include <array>
 #include <cstdio>
@@ -17,28 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
+using mixsim::testing::Mixsim;
+using mixsim::testing::Result;
 
-Result Mixsim(const std::string& args) {
-  const std::string cmd = std::string(MIXSIM_BIN_DIR) + "/mixsim " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const auto& Read = mixsim::testing::ReadFile;
 
 constexpr const char* kAccWorld = R"(dt_s: 0.1
 duration_s: 3
