@@ -8,6 +8,8 @@ add_custom_target(mixsim_git_revision
 
 add_library(mixsim_sim STATIC
   reference.cc
+  track.cc
+  track_loader.cc
   world_spec.cc
   world_loader.cc
   yaml_params.cc
@@ -23,6 +25,8 @@ add_library(mixsim_sim STATIC
   bullet/drivetrain.cc
   bullet/accel_controller.cc
   bullet/physics_world.cc
+  bullet/track_mesh.cc
+  bullet/pure_pursuit.cc
   bullet/bullet_plant.cc
 )
 add_dependencies(mixsim_sim mixsim_git_revision)

@@ -53,6 +53,8 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   p0_.push_back(s.hv_p_m);
   controller_times_.clear();
   steps_below_delta_ = 0;
+  steps_off_road_ = 0;
+  if (!s.telemetry.empty()) m_.max_lateral_m.assign(world.NumAvs() + 1, 0.0);
   controller_times_.reserve(static_cast<size_t>(world.Steps()));
 }
 
@@ -80,8 +82,24 @@ void MetricsCollector::Sample(const SimState& s) {
   }
 }
 
+bool MetricsCollector::SampleRoad(const SimState& s) {
+  if (s.telemetry.empty()) return false;
+  const int n = world_->NumAvs();
+  const double half_width = world_->plant.road.track.half_width_m;
+  bool off = false;
+  for (int i = 0; i <= n; ++i) {
+    const VehicleTelemetry& t = s.telemetry[i];
+    m_.max_lateral_m[i] = std::max(m_.max_lateral_m[i], std::abs(t.lateral_m));
+    const double car_half_width = 0.5 * (i < n ? world_->plant.av.width_m : world_->plant.hv.width_m);
+    off = off || std::abs(t.lateral_m) + car_half_width > half_width || t.wheels_in_contact == 0 ||
+          !(t.ride_height_m >= 0.1 && t.ride_height_m <= 2.0);
+  }
+  return off;
+}
+
 void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   Sample(before);
+  if (SampleRoad(before)) ++steps_off_road_;
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
   const std::vector<double> g = Gaps(before);
@@ -108,6 +126,7 @@ void MetricsCollector::SampleAcceleration(const SimState& s) {
 
 void MetricsCollector::OnEnd(const SimState& s) {
   Sample(s);
+  SampleRoad(s);
   SampleAcceleration(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
   m_.distance_m.clear();
   for (size_t i = 0; i < s.av_p_m.size(); ++i) m_.distance_m.push_back(s.av_p_m[i] - p0_[i]);
@@ -115,6 +134,7 @@ void MetricsCollector::OnEnd(const SimState& s) {
   m_.controller_time = ComputeTimingStats(controller_times_);
   m_.steps = s.step;
   m_.time_below_delta_s = static_cast<double>(steps_below_delta_) * world_->dt_s;
+  m_.off_road_s = static_cast<double>(steps_off_road_) * world_->dt_s;
   m_.sim_time_s = s.t_s;
 }
 

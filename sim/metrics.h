@@ -30,6 +30,12 @@ struct RunMetrics {
   std::vector<double> min_ttc_s;
   std::vector<double> max_decel_mps2;
   std::vector<double> max_jerk_mps3;
+  // Physics plants only (empty / 0 otherwise). Per vehicle: the largest |offset| of
+  // the front bumper from the road centreline. Off the road: a side of the car beyond
+  // the paved half width, or the chassis no longer riding on its wheels (no wheel in
+  // contact, or the centre of gravity outside [0.1, 2] m above the road).
+  std::vector<double> max_lateral_m;
+  double off_road_s = 0.0;  // time during which any vehicle was off the road
   TimingStats controller_time;
   int solver_failures = 0;         // steps whose status was not a success
   int fallback_steps = 0;
@@ -53,6 +59,7 @@ class MetricsCollector final : public RunObserver {
  private:
   void Sample(const SimState& s);
   void SampleAcceleration(const SimState& s);
+  bool SampleRoad(const SimState& s);  // true if a vehicle is off the road
 
   const WorldSpec* world_ = nullptr;
   RunMetrics m_;
@@ -62,6 +69,7 @@ class MetricsCollector final : public RunObserver {
   bool have_prev_a_ = false;
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
+  std::int64_t steps_off_road_ = 0;
 };
 
 // The names used in files and tables: av1..avN, hv.

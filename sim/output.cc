@@ -71,7 +71,8 @@ void TrajectoryLogger::OnStart(const WorldSpec& world, const SimState& state) {
   if (telemetry_) {
     for (const std::string& n : names) {
       csv_ += "," + n + "_a_cmd_mps2," + n + "_a_achieved_mps2," + n + "_throttle," + n + "_brake," +
-              n + "_gear," + n + "_engine_rpm";
+              n + "_gear," + n + "_engine_rpm," + n + "_lateral_m," + n + "_steer_rad," + n +
+              "_ride_height_m," + n + "_wheels_in_contact";
     }
   }
   csv_ += '\n';
@@ -106,7 +107,9 @@ void TrajectoryLogger::Row(const SimState& s, const StepRecord* rec) {
     for (const VehicleTelemetry& t : s.telemetry) {
       o += ',' + FormatDouble(t.a_cmd_mps2) + ',' + FormatDouble(t.a_achieved_mps2) + ',' +
            FormatDouble(t.throttle) + ',' + FormatDouble(t.brake) + ',' + std::to_string(t.gear) +
-           ',' + FormatDouble(t.engine_rpm);
+           ',' + FormatDouble(t.engine_rpm) + ',' + FormatDouble(t.lateral_m) + ',' +
+           FormatDouble(t.steer_rad) + ',' + FormatDouble(t.ride_height_m) + ',' +
+           std::to_string(t.wheels_in_contact);
     }
   }
   o += '\n';
@@ -133,6 +136,19 @@ void TrajectoryLogger::OnStep(const SimState& before, const StepRecord& rec) {
 
 void TrajectoryLogger::OnEnd(const SimState& s) {
   Row(s, nullptr);
+}
+
+std::string TrackCsv(const Track& track) {
+  std::string o = "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n";
+  const int n = static_cast<int>(std::ceil(track.end_s() - track.start_s()));
+  for (int i = 0; i <= n; ++i) {
+    const double s = std::min(track.end_s(), track.start_s() + i);
+    const TrackPose p = track.At(s);
+    o += FormatDouble(s) + ',' + FormatDouble(p.x_m) + ',' + FormatDouble(p.y_m) + ',' +
+         FormatDouble(p.z_m) + ',' + FormatDouble(p.heading_rad) + ',' +
+         FormatDouble(track.half_width_m()) + '\n';
+  }
+  return o;
 }
 
 std::string MetricsJson(const WorldSpec& world, const RunMetrics& m) {
@@ -164,6 +180,10 @@ std::string MetricsJson(const WorldSpec& world, const RunMetrics& m) {
   per("max_jerk_mps3", m.max_jerk_mps3, false);
   o << "  \"time_below_delta_s\": " << JsonNum(m.time_below_delta_s) << ",\n";
   o << "  \"collisions\": " << m.collisions << ",\n";
+  if (!m.max_lateral_m.empty()) {  // physics plants
+    per("max_lateral_m", m.max_lateral_m, false);
+    o << "  \"off_road_s\": " << JsonNum(m.off_road_s) << ",\n";
+  }
   o << "  \"controller_time_s\": {\"mean\": " << JsonNum(m.controller_time.mean_s)
     << ", \"max\": " << JsonNum(m.controller_time.max_s)
     << ", \"std\": " << JsonNum(m.controller_time.std_s)
@@ -243,6 +263,11 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m) {
   };
   std::snprintf(line, sizeof line, "  %-22s %12s\n", "min TTC [s]", Fixed(lowest(m.min_ttc_s), 2).c_str());
   o << line;
+  if (!m.max_lateral_m.empty()) {
+    std::snprintf(line, sizeof line, "  %-22s %12s   (off the road %s s)\n", "max lateral [m]",
+                  Fixed(highest(m.max_lateral_m), 3).c_str(), Fixed(m.off_road_s, 1).c_str());
+    o << line;
+  }
   std::snprintf(line, sizeof line, "  %-22s %12s   (max jerk %s m/s^3)\n", "max decel [m/s^2]",
                 Fixed(highest(m.max_decel_mps2), 2).c_str(), Fixed(highest(m.max_jerk_mps3), 1).c_str());
   o << line;

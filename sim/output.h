@@ -34,6 +34,10 @@ class TrajectoryLogger final : public RunObserver {
 
 std::string MetricsJson(const WorldSpec& world, const RunMetrics& m);
 
+// track.csv, for worlds with a track: the centreline every metre (and at its end),
+// `s_m,x_m,y_m,z_m,heading_rad,half_width_m`, in the physics plant's frame.
+std::string TrackCsv(const Track& track);
+
 struct ManifestInfo {
   std::string controller_name;
   std::string controller_version;

@@ -57,6 +57,7 @@ RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugi
   if (world.output.write_plan) r.files["plan.csv"] = log.plan_csv();
   r.files["metrics.json"] = MetricsJson(world, r.metrics);
   r.files["manifest.json"] = ManifestJson(world, info);
+  if (world.plant.road.HasTrack()) r.files["track.csv"] = TrackCsv(Track(world.plant.road.track));
   return r;
 }
 

@@ -16,6 +16,10 @@ struct VehicleTelemetry {
   double throttle = 0.0, brake = 0.0;  // pedals in [0, 1] at the end of the period
   int gear = 0;
   double engine_rpm = 0.0;
+  double lateral_m = 0.0;      // front bumper from the road centreline, > 0 left
+  double steer_rad = 0.0;      // front-wheel angle, > 0 left
+  double ride_height_m = 0.0;  // centre of gravity above the road under it
+  int wheels_in_contact = 4;
 };
 
 struct SimState {

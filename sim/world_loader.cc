@@ -1,5 +1,6 @@
 #include "sim/world_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "sim/track_loader.h"
 #include "sim/yaml_params.h"
 
 namespace mixsim {
@@ -139,36 +141,51 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
   }
 }
 
+// A list of {t_s, v_mps} maps with strictly increasing times.
+std::vector<std::pair<double, double>> ReadSpeedPoints(ParamReader& r, const YAML::Node& node,
+                                                        const std::string& path, const char* key,
+                                                        const Ctx& ctx) {
+  std::vector<std::pair<double, double>> points;
+  if (!r.Has(key)) return points;
+  r.Use(key);
+  const YAML::Node list = node[key];
+  if (!list.IsSequence()) r.Fail(key, "expected a list of {t_s, v_mps} maps");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string ipath = path + "." + key + "[" + std::to_string(i) + "]";
+    const Params sp = MapToParams(list[i], ipath, ctx.src);
+    ParamReader sr(sp);
+    sr.Require("t_s", "the time in s");
+    sr.Require("v_mps", "the reference speed in m/s");
+    const double t = sr.Double("t_s", 0.0, 0.0);
+    const double v = sr.Double("v_mps", 0.0, 0.0);
+    sr.Finish();
+    if (!points.empty() && !(t > points.back().first)) {
+      sr.Fail("t_s", "expected a time after the previous one (> " + Num(points.back().first) +
+                         "), got " + Num(t));
+    }
+    points.emplace_back(t, v);
+  }
+  return points;
+}
+
 void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& ctx,
                    WorldSpec* w) {
   const Params p = MapToParams(node, path, ctx.src);
   ParamReader r(p);
   ReferenceSpec& ref = w->reference;
-  ref.type = r.Choice("type", "steps", {"steps", "csv", "wltp"});
+  ref.type = r.Choice("type", "steps", {"steps", "linear", "csv", "wltp"});
   if (ref.type == "steps") {
     const double initial = r.Double("initial_mps", 0.0, 0.0);
-    std::vector<std::pair<double, double>> steps;
-    if (r.Has("steps")) {
-      r.Use("steps");
-      const YAML::Node list = node["steps"];
-      if (!list.IsSequence()) r.Fail("steps", "expected a list of {t_s, v_mps} maps");
-      for (size_t i = 0; i < list.size(); ++i) {
-        const std::string ipath = path + ".steps[" + std::to_string(i) + "]";
-        const Params sp = MapToParams(list[i], ipath, ctx.src);
-        ParamReader sr(sp);
-        sr.Require("t_s", "the step time in s");
-        sr.Require("v_mps", "the new reference speed in m/s");
-        const double t = sr.Double("t_s", 0.0, 0.0);
-        const double v = sr.Double("v_mps", 0.0, 0.0);
-        sr.Finish();
-        if (!steps.empty() && !(t > steps.back().first)) {
-          sr.Fail("t_s", "expected a time after the previous step (> " + Num(steps.back().first) +
-                             "), got " + Num(t));
-        }
-        steps.emplace_back(t, v);
-      }
+    ref.profile = ReferenceProfile::Steps(initial, ReadSpeedPoints(r, node, path, "steps", ctx));
+  } else if (ref.type == "linear") {
+    r.Require("points", "a list of at least two {t_s, v_mps} maps");
+    const auto points = ReadSpeedPoints(r, node, path, "points", ctx);
+    if (points.size() < 2) {
+      r.Fail("points", "expected at least two {t_s, v_mps} maps, got " + std::to_string(points.size()));
     }
-    ref.profile = ReferenceProfile::Steps(initial, std::move(steps));
+    std::vector<double> t, v;
+    for (const auto& [ti, vi] : points) t.push_back(ti), v.push_back(vi);
+    ref.profile = ReferenceProfile::Linear(std::move(t), std::move(v));
   } else {
     r.Require("file", ref.type == "wltp" ? "the WLTP CSV, e.g. ../data/wltp_class3.csv"
                                          : "a CSV file with columns t_s and v_mps");
@@ -284,6 +301,28 @@ VehicleParams ReadVehicleParams(const YAML::Node& parent, ParamReader& pr, const
   return v;
 }
 
+// Every vehicle starts with both bumpers on the track.
+void CheckVehiclesOnTrack(const WorldSpec& w, const YAML::Node& node, const std::string& path,
+                          const Ctx& ctx) {
+  const TrackSpec& t = w.plant.road.track;
+  double rear = w.hv.p0_m - w.hv.length_m, front = w.hv.p0_m;
+  for (const VehicleSpec& av : w.avs) {
+    rear = std::min(rear, av.p0_m - av.length_m);
+    front = std::max(front, av.p0_m);
+  }
+  if (t.start_s_m > rear) {
+    throw ConfigError(MarkOf(node, path, ctx.src), path + ".start_s_m",
+                      "expected the track to start behind the last vehicle's rear bumper (<= " +
+                          Num(rear) + "), got " + Num(t.start_s_m));
+  }
+  const double end = t.start_s_m + t.LengthM();
+  if (end < front) {
+    throw ConfigError(MarkOf(node, path, ctx.src), path + ".segments",
+                      "expected the track to reach past the lead vehicle's front bumper (>= " +
+                          Num(front) + "), got an end at " + Num(end));
+  }
+}
+
 void ReadPlant(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
   const Params pp = MapToParams(node, path, ctx.src);
   ParamReader pr(pp);
@@ -303,6 +342,15 @@ void ReadPlant(const YAML::Node& node, const std::string& path, const Ctx& ctx, 
     ParamReader rr(rp);
     ps.road.grade_percent = rr.Double("grade_percent", 0.0, -30.0, 30.0);
     ps.road.friction = rr.Double("friction", 1.0, 0.05, 1.5);
+    if (rr.Has("track")) {
+      if (rr.Has("grade_percent")) {
+        rr.Fail("grade_percent", "expected no grade_percent with a track (its grades come from "
+                                 "track.elevation), got " + Num(ps.road.grade_percent));
+      }
+      rr.Use("track");
+      ps.road.track = ReadTrackSpec(node["road"]["track"], path + ".road.track", ctx.src);
+      CheckVehiclesOnTrack(*w, node["road"]["track"], path + ".road.track", ctx);
+    }
     rr.Finish();
   }
   ps.av = ReadVehicleParams(node, pr, "av", path, ctx);

@@ -15,6 +15,7 @@
 #include "models/hv_model.h"
 #include "sim/bullet/vehicle_params.h"
 #include "sim/reference.h"
+#include "sim/track.h"
 
 namespace mixsim {
 
@@ -54,8 +55,12 @@ struct ControllerSpec {
 };
 
 struct RoadSpec {
-  double grade_percent = 0.0;  // > 0 uphill; the road is straight and flat otherwise
-  double friction = 1.0;       // scales each tyre's peak mu (1 = dry asphalt)
+  // Without a track: an infinite straight plane with this grade (> 0 uphill).
+  double grade_percent = 0.0;
+  double friction = 1.0;  // scales each tyre's peak mu (1 = dry asphalt)
+  // With `track.segments`: a curved, hilly road (sim/track.h), as a triangle mesh.
+  TrackSpec track;
+  bool HasTrack() const { return !track.segments.empty(); }
 };
 
 struct PlantSpec {

@@ -28,6 +28,8 @@ mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc_test.cc LIBS mixsim_gp_mp
 mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim)
 mixsim_add_test(drivetrain_test SOURCES sim/drivetrain_test.cc LIBS mixsim_sim)
 mixsim_add_test(bullet_plant_test SOURCES sim/bullet_plant_test.cc LIBS mixsim_sim)
+mixsim_add_test(track_test SOURCES sim/track_test.cc LIBS mixsim_sim)
+mixsim_add_test(track_world_test SOURCES sim/track_world_test.cc LIBS mixsim_sim)
 # render/: tests that draw with OSMesa carry the osmesa label (ctest -LE osmesa skips them).
 mixsim_add_test(scene_renderer_test SOURCES render/scene_renderer_test.cc LIBS mixsim_render LABELS osmesa)
 mixsim_add_test(clip_test SOURCES render/clip_test.cc LIBS mixsim_render LABELS osmesa)

@@ -11,8 +11,8 @@ constexpr double kStandstillMps = 0.05;
 constexpr double kHoldBrake = 0.3;      // pedal held at rest: holds the car on a 10 % grade
 }  // namespace
 
-AccelController::AccelController(const VehicleParams& p, double grade_rad, double kp, double ki)
-    : p_(p), grade_rad_(grade_rad), kp_(kp), ki_(ki) {}
+AccelController::AccelController(const VehicleParams& p, double kp, double ki)
+    : p_(p), kp_(kp), ki_(ki) {}
 
 void AccelController::Reset(double v_mps) {
   v_prev_ = v_mps;
@@ -20,7 +20,8 @@ void AccelController::Reset(double v_mps) {
   integ_mps_ = 0.0;
 }
 
-Pedals AccelController::Step(double a_target, double v, double dt, const Drivetrain& d) {
+Pedals AccelController::Step(double a_target, double v, double grade_rad, double dt,
+                             const Drivetrain& d) {
   const double a_meas = (v - v_prev_) / dt;
   a_filt_ += (a_meas - a_filt_) * std::min(1.0, dt / kAccelFilterS);
   const double d_integ = a_target * dt - (v - v_prev_);
@@ -33,7 +34,7 @@ Pedals AccelController::Step(double a_target, double v, double dt, const Drivetr
   }
   const double g = PhysicsWorld::kGravity;
   const double ff = d.EquivalentMassKg(v) * a_target +
-                    RoadLoadN(p_, v, grade_rad_, g, PhysicsWorld::kAirDensity);
+                    RoadLoadN(p_, v, grade_rad, g, PhysicsWorld::kAirDensity);
   const double force = ff + p_.mass_kg * (kp_ * (a_target - a_filt_) + ki_ * (integ_mps_ + d_integ));
   const double drive_max = d.MaxDriveForceN(v);
   const double brake_max = d.MaxBrakeForceN();

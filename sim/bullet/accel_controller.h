@@ -16,13 +16,14 @@ class AccelController {
  public:
   // Gains per unit mass: kp in (m/s^2)/(m/s^2), ki in 1/s acting on the integrated
   // acceleration error (a speed error).
-  AccelController(const VehicleParams& p, double grade_rad, double kp, double ki);
+  AccelController(const VehicleParams& p, double kp, double ki);
   void Reset(double v_mps);
-  Pedals Step(double a_target_mps2, double v_mps, double dt_s, const Drivetrain& d);
+  // `grade_rad`: the road grade under the car (> 0 uphill), for the feed-forward.
+  Pedals Step(double a_target_mps2, double v_mps, double grade_rad, double dt_s, const Drivetrain& d);
 
  private:
   VehicleParams p_;
-  double grade_rad_, kp_, ki_;
+  double kp_, ki_;
   double v_prev_ = 0.0;
   double a_filt_ = 0.0;
   double integ_mps_ = 0.0;  // integral of (target - measured acceleration)

@@ -18,10 +18,10 @@ BulletPlant::~BulletPlant() = default;
 void BulletPlant::Observe(SimState* s) const {
   const int n = world_.NumAvs();
   for (int i = 0; i < n; ++i) {
-    s->av_p_m[i] = physics_->FrontX(i);
+    s->av_p_m[i] = physics_->FrontS(i);
     s->av_v_mps[i] = physics_->Speed(i);
   }
-  s->hv_p_m = physics_->FrontX(n);
+  s->hv_p_m = physics_->FrontS(n);
   s->hv_v_mps = physics_->Speed(n);
   for (int i = 0; i <= n; ++i) {
     VehicleTelemetry& t = s->telemetry[i];
@@ -29,6 +29,10 @@ void BulletPlant::Observe(SimState* s) const {
     t.brake = physics_->brake(i);
     t.gear = physics_->drivetrain(i).gear();
     t.engine_rpm = physics_->drivetrain(i).engine_rpm();
+    t.lateral_m = physics_->LateralM(i);
+    t.steer_rad = physics_->SteerRad(i);
+    t.ride_height_m = physics_->Height(i);
+    t.wheels_in_contact = physics_->WheelsInContact(i);
   }
   s->pair_contact.assign(n, false);
   for (int i = 0; i < n; ++i) s->pair_contact[i] = physics_->Touching(i, i + 1);
@@ -46,7 +50,7 @@ void BulletPlant::Reset(SimState* s) {
     const VehicleSpec& spec = hv ? world_.hv : world_.avs[i];
     p.length_m = spec.length_m;
     physics_->AddVehicle(p, spec.p0_m, spec.v0_mps);
-    control_.emplace_back(p, physics_->grade_rad(), ps.kp_accel, ps.ki_accel);
+    control_.emplace_back(p, ps.kp_accel, ps.ki_accel);
     control_.back().Reset(spec.v0_mps);
   }
   s->step = 0;
@@ -93,7 +97,8 @@ void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
     hv_a_lagged_ += (hv_a_wanted - hv_a_lagged_) * lag;
     target[n] = hv_a_lagged_;
     for (int i = 0; i <= n; ++i) {
-      const Pedals pd = control_[i].Step(target[i], physics_->Speed(i), dt, physics_->drivetrain(i));
+      const Pedals pd = control_[i].Step(target[i], physics_->Speed(i), physics_->GradeRad(i), dt,
+                                         physics_->drivetrain(i));
       physics_->SetPedals(i, pd.throttle, pd.brake);
     }
     physics_->Step();

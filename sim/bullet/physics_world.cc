@@ -5,6 +5,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
 
+#include "sim/bullet/track_mesh.h"
+
 namespace mixsim {
 
 struct PhysicsWorld::Bodies {
@@ -27,6 +29,9 @@ struct PhysicsWorld::Car {
   std::unique_ptr<btRigidBody> body;
   std::unique_ptr<btRaycastVehicle> vehicle;
   double throttle = 0.0, brake = 0.0;
+  // Where the car is, updated after every step (Locate).
+  double front_s = 0.0, lateral = 0.0, rear_s = 0.0, cg_s = 0.0;
+  double steer = 0.0;
   Car(const VehicleParams& params, double mu)
       : p(params),
         drivetrain(params, mu),
@@ -47,6 +52,14 @@ PhysicsWorld::PhysicsWorld(const RoadSpec& road, double physics_dt_s)
       grade_rad_(std::atan(road.grade_percent / 100.0)),
       mu_scale_(road.friction),
       b_(std::make_unique<Bodies>()) {
+  if (road.HasTrack()) {
+    // The track's own frame: gravity straight down, grades and bumps in the mesh.
+    grade_rad_ = 0.0;
+    track_ = std::make_unique<Track>(road.track);
+    b_->world.setGravity(btVector3(0, 0, btScalar(-kGravity)));
+    mesh_ = std::make_unique<TrackMesh>(*track_, &b_->world, kGroundGroup);
+    return;
+  }
   // The road frame: x along the road, z normal to it. A grade tilts gravity instead of
   // the plane, so positions stay along the road.
   b_->world.setGravity(btVector3(btScalar(-kGravity * std::sin(grade_rad_)), 0,
@@ -59,12 +72,13 @@ PhysicsWorld::~PhysicsWorld() {
     b_->world.removeAction(c->vehicle.get());
     b_->world.removeRigidBody(c->body.get());
   }
-  b_->world.removeRigidBody(&b_->ground);
+  if (!track_) b_->world.removeRigidBody(&b_->ground);
+  mesh_.reset();
 }
 
-int PhysicsWorld::AddVehicle(const VehicleParams& p, double front_x_m, double v0_mps) {
+int PhysicsWorld::AddVehicle(const VehicleParams& p, double front_s_m, double v0_mps) {
   auto c = std::make_unique<Car>(p, mu_scale_);
-  const double cg_x = front_x_m - p.CgToFrontBumper() - offset_m_;
+  const double cg_s = front_s_m - p.CgToFrontBumper();
   // The body's origin is its centre of gravity; the box is placed around it.
   btTransform child;
   child.setIdentity();
@@ -77,10 +91,21 @@ int PhysicsWorld::AddVehicle(const VehicleParams& p, double front_x_m, double v0
   c->body = std::make_unique<btRigidBody>(ci);
   btTransform t;
   t.setIdentity();
-  t.setOrigin(btVector3(btScalar(cg_x), 0, btScalar(p.cg_height_m)));
+  if (track_) {
+    // On the centreline, along the road and pitched with it.
+    const TrackPose pose = track_->At(cg_s);
+    t.setOrigin(btVector3(btScalar(pose.x_m), btScalar(pose.y_m), btScalar(pose.z_m + p.cg_height_m)));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), btScalar(pose.heading_rad)) *
+                  btQuaternion(btVector3(0, 1, 0), btScalar(-pose.grade_rad)));
+    c->cg_s = cg_s;
+    c->rear_s = cg_s - (p.wheelbase_m - p.cg_to_front_axle_m);
+    c->front_s = front_s_m;
+  } else {
+    t.setOrigin(btVector3(btScalar(cg_s - offset_m_), 0, btScalar(p.cg_height_m)));
+  }
   c->body->setWorldTransform(t);
   c->body->setInterpolationWorldTransform(t);
-  c->body->setLinearVelocity(btVector3(btScalar(v0_mps), 0, 0));
+  c->body->setLinearVelocity(t.getBasis().getColumn(0) * btScalar(v0_mps));
   c->body->setActivationState(DISABLE_DEACTIVATION);
   b_->world.addRigidBody(c->body.get(), kChassisGroup, kChassisGroup);
 
@@ -109,6 +134,14 @@ int PhysicsWorld::AddVehicle(const VehicleParams& p, double front_x_m, double v0
   }
   c->drivetrain.Reset(v0_mps);
   b_->world.addAction(c->vehicle.get());
+  // Cast the wheel rays once, so wheel contact is known before the first step (the
+  // suspension forces, which the first step reads, are still zero either way).
+  for (int i = 0; i < kWheels; ++i) {
+    btWheelInfo& w = c->vehicle->getWheelInfo(i);
+    c->vehicle->updateWheelTransformsWS(w, false);
+    c->vehicle->rayCast(w);
+  }
+  Locate(c.get());
   cars_.push_back(std::move(c));
   touching_.assign(cars_.size(), std::vector<bool>(cars_.size(), false));
   return static_cast<int>(cars_.size()) - 1;
@@ -129,6 +162,16 @@ void PhysicsWorld::Step() {
                   : 0.0;
     }
     const double v = Speed(static_cast<int>(&c - cars_.data()));
+    const double grade = track_ ? track_->GradeRad(c->cg_s) : grade_rad_;
+    if (track_) {
+      const btTransform& t = c->body->getWorldTransform();
+      const btVector3 fwd = t.getBasis().getColumn(0);
+      const btVector3 rear = t.getOrigin() - fwd * btScalar(p.wheelbase_m - p.cg_to_front_axle_m);
+      c->steer = PurePursuitSteerRad(*track_, steering_, rear.x(), rear.y(), std::atan2(fwd.y(), fwd.x()),
+                                     c->rear_s, v, p.wheelbase_m);
+      c->vehicle->setSteeringValue(btScalar(c->steer), 0);
+      c->vehicle->setSteeringValue(btScalar(c->steer), 1);
+    }
     c->drivetrain.Step(c->throttle, c->brake, v, fz, dt_s_, &fx);
     // The tyre force is a force: engine force is how Bullet takes it, so braking does
     // not depend on the step size. Bullet's own brake (an impulse per step, ignored
@@ -140,7 +183,7 @@ void PhysicsWorld::Step() {
       c->vehicle->setBrake(0, w);
     }
     // Drag and rolling resistance act on the chassis; the grade is in gravity.
-    const double resist = AeroDragN(p, v, kAirDensity) + RollingResistanceN(p, v, grade_rad_, kGravity);
+    const double resist = AeroDragN(p, v, kAirDensity) + RollingResistanceN(p, v, grade, kGravity);
     const btVector3 fwd = c->body->getWorldTransform().getBasis().getColumn(0);
     c->body->applyCentralForce(fwd * btScalar(-resist));
   }
@@ -159,7 +202,26 @@ void PhysicsWorld::Step() {
       if (mf->getContactPoint(k).getDistance() <= 0) touching_[ia][ib] = touching_[ib][ia] = true;
     }
   }
-  Rebase();
+  if (!track_) Rebase();
+  for (auto& c : cars_) Locate(c.get());
+}
+
+void PhysicsWorld::Locate(Car* c) const {
+  const btTransform& t = c->body->getWorldTransform();
+  const btVector3 fwd = t.getBasis().getColumn(0);
+  const VehicleParams& p = c->p;
+  if (!track_) {
+    c->cg_s = offset_m_ + t.getOrigin().x();
+    c->front_s = c->cg_s + p.CgToFrontBumper();
+    c->lateral = t.getOrigin().y() + fwd.y() * btScalar(p.CgToFrontBumper());
+    return;
+  }
+  const btVector3 front = t.getOrigin() + fwd * btScalar(p.CgToFrontBumper());
+  const btVector3 rear = t.getOrigin() - fwd * btScalar(p.wheelbase_m - p.cg_to_front_axle_m);
+  double lateral_cg, lateral_rear;
+  track_->Project(front.x(), front.y(), c->front_s, &c->front_s, &c->lateral);
+  track_->Project(t.getOrigin().x(), t.getOrigin().y(), c->cg_s, &c->cg_s, &lateral_cg);
+  track_->Project(rear.x(), rear.y(), c->rear_s, &c->rear_s, &lateral_rear);
 }
 
 void PhysicsWorld::Rebase() {
@@ -175,9 +237,15 @@ void PhysicsWorld::Rebase() {
   offset_m_ += kShift;
 }
 
-double PhysicsWorld::FrontX(int i) const {
-  const Car& c = *cars_[i];
-  return offset_m_ + c.body->getWorldTransform().getOrigin().x() + c.p.CgToFrontBumper();
+double PhysicsWorld::FrontS(int i) const { return cars_[i]->front_s; }
+double PhysicsWorld::LateralM(int i) const { return cars_[i]->lateral; }
+double PhysicsWorld::GradeRad(int i) const { return track_ ? track_->GradeRad(cars_[i]->cg_s) : grade_rad_; }
+double PhysicsWorld::SteerRad(int i) const { return cars_[i]->steer; }
+
+int PhysicsWorld::WheelsInContact(int i) const {
+  int n = 0;
+  for (int w = 0; w < kWheels; ++w) n += cars_[i]->vehicle->getWheelInfo(w).m_raycastInfo.m_isInContact ? 1 : 0;
+  return n;
 }
 
 double PhysicsWorld::Speed(int i) const {
@@ -185,7 +253,10 @@ double PhysicsWorld::Speed(int i) const {
   return b.getLinearVelocity().dot(b.getWorldTransform().getBasis().getColumn(0));
 }
 
-double PhysicsWorld::Height(int i) const { return cars_[i]->body->getWorldTransform().getOrigin().z(); }
+double PhysicsWorld::Height(int i) const {
+  const double z = cars_[i]->body->getWorldTransform().getOrigin().z();
+  return track_ ? z - track_->HeightM(cars_[i]->cg_s) : z;
+}
 const Drivetrain& PhysicsWorld::drivetrain(int i) const { return cars_[i]->drivetrain; }
 const VehicleParams& PhysicsWorld::params(int i) const { return cars_[i]->p; }
 double PhysicsWorld::throttle(int i) const { return cars_[i]->throttle; }

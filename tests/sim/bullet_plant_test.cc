@@ -46,14 +46,14 @@ TEST(BulletPlant, FullStopWithinTheFrictionLimit) {
   p.brake.rate_nm_per_s = 1e9;
   PhysicsWorld w(RoadSpec{}, 1e-3);
   w.AddVehicle(p, 0.0, 20.0);
-  const double x0 = w.FrontX(0);
+  const double x0 = w.FrontS(0);
   int k = 0;
   for (; k < 10000 && w.Speed(0) > 1e-3; ++k) {
     w.SetPedals(0, 0.0, 1.0);
     w.Step();
   }
   const double limit = 20.0 * 20.0 / (2.0 * p.tyre.mu * kG);
-  EXPECT_NEAR(w.FrontX(0) - x0, limit, 0.10 * limit);
+  EXPECT_NEAR(w.FrontS(0) - x0, limit, 0.10 * limit);
   for (int i = 0; i < 2000; ++i) {
     w.SetPedals(0, 0.0, 1.0);
     w.Step();
@@ -68,13 +68,13 @@ double SteadyThrottle(double grade_percent) {
   road.grade_percent = grade_percent;
   PhysicsWorld w(road, 1e-3);
   w.AddVehicle(p, 0.0, 15.0);
-  AccelController c(p, w.grade_rad(), 0.5, 2.0);
+  AccelController c(p, 0.5, 2.0);
   c.Reset(15.0);
   double sum = 0.0;
   int n = 0;
   for (int k = 0; k < 20000; ++k) {
     // Target: hold 15 m/s (a P loop on speed above the acceleration controller).
-    const Pedals pd = c.Step(0.5 * (15.0 - w.Speed(0)), w.Speed(0), 1e-3, w.drivetrain(0));
+    const Pedals pd = c.Step(0.5 * (15.0 - w.Speed(0)), w.Speed(0), w.GradeRad(0), 1e-3, w.drivetrain(0));
     w.SetPedals(0, pd.throttle, pd.brake);
     w.Step();
     if (k >= 15000) {
@@ -108,7 +108,7 @@ TEST(BulletPlant, ChassisContactIsReported) {
     touched = w.Touching(0, 1);
     // Touching only once the bumpers meet (within the contact margin).
     if (touched) {
-      EXPECT_LT(w.FrontX(0) - p.length_m - w.FrontX(1), 0.1);
+      EXPECT_LT(w.FrontS(0) - p.length_m - w.FrontS(1), 0.1);
     }
   }
   EXPECT_TRUE(touched);
@@ -179,7 +179,7 @@ plant:
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
-                 "w.yaml:10:28: plant.road.frictoin: unknown key; expected one of grade_percent, friction, got "
+                 "w.yaml:10:28: plant.road.frictoin: unknown key; expected one of grade_percent, friction, track, got "
                  "'frictoin'");
   }
   std::string fixed = kWorld;
