@@ -2,8 +2,9 @@
 //
 //   bullet_bench [CONTROLLER] [PHYSICS_DT_S]   (defaults gp_mpc, 0.001)
 //
-// Runs the world twice: as shipped (2 AVs + the HV = 3 vehicles) and with 10 AVs
-// (12 m apart, the HV 12 m behind the last). The real-time factor is simulated time
+// Runs emergency_braking as shipped (2 AVs + the HV = 3 vehicles) and with 10 AVs
+// (12 m apart, the HV 12 m behind the last), then worlds/test_track.yaml (the curved,
+// bumpy triangle-mesh road with pure-pursuit steering) with the same controller. The real-time factor is simulated time
 // over wall time for the whole closed loop (controller + physics); the physics alone
 // is reported too, as wall time minus the controller's measured time.
 #include <chrono>
@@ -40,5 +41,9 @@ int main(int argc, char** argv) {
   for (int i = 0; i < 10; ++i) ten.avs[i].p0_m = -12.0 * i;
   ten.hv.p0_m = -12.0 * 10;
   Run(ten, ("10 AVs/" + controller).c_str());
+  const mixsim::WorldSpec track = mixsim::LoadWorld(
+      std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml",
+      {"plant.physics_dt_s=" + dt, "controller.name=" + controller});
+  Run(track, ("test_track/" + controller).c_str());
   return 0;
 }

@@ -17,6 +17,12 @@ class DriverModel {
   // Advances one sample: given the last AV's speed at step k, returns the HV's
   // speed at step k+1 (its own history holds v^H_k .. v^H_{k-3}).
   virtual double Step(double last_av_v_mps) = 0;
+  // The HV's real speed at step k, for a plant whose car does not do exactly what its
+  // driver wants (the physics plant); called before Step(). Only inputs that the
+  // identification protocol measured take it: the GP's v~^H_k in eq. (10a), fitted on
+  // logged speeds (models/hitl_data.h). The ARX of eq. (2) was identified running on
+  // its own outputs, so it ignores it. The kinematic plant never calls it.
+  virtual void PerceiveOwnSpeed(double /*hv_v_mps*/) {}
 };
 
 // The ARX of eq. (2) run on its own past outputs. The returned speed is clamped at

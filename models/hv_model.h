@@ -132,6 +132,7 @@ class GpDriver final : public DriverModel {
   GpDriver(std::shared_ptr<const HvModel> model, const GpDriverOptions& options = {});
   void Reset(double hv_v0_mps, double last_av_v0_mps) override;
   double Step(double last_av_v_mps) override;
+  void PerceiveOwnSpeed(double hv_v_mps) override { v_corrected_ = hv_v_mps; }
   // The correction applied in the last Step() (mean and latent variance; in kMean mode
   // with gp = exact the variance is not computed and reads 0).
   const GpPrediction& last_correction() const { return last_; }

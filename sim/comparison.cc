@@ -1,6 +1,9 @@
 #include "sim/comparison.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "sim/output.h"
@@ -70,6 +73,30 @@ std::string ComparisonMarkdown(const WorldSpec& world, const std::vector<Compari
       }
       o << " " << (p->second.has_min_gap ? F(p->second.min_gap_av_hv_m, 2) : "") << " | | | |\n";
     }
+  }
+  // Safety beyond the minimum gap: the worst pair and the worst vehicle of each run.
+  o << "\n## Safety margins\n\n| controller | time below Δ [s] | min TTC [s] | max decel [m/s²] | "
+       "max jerk [m/s³] |";
+  const bool physics = !runs.empty() && !runs.front().metrics.max_lateral_m.empty();
+  if (physics) o << " max lateral [m] | off road [s] |";
+  o << "\n|---|---:|---:|---:|---:|" << (physics ? "---:|---:|" : "") << "\n";
+  const auto worst = [](const std::vector<double>& v, bool lowest) {
+    double w = lowest ? std::numeric_limits<double>::infinity() : 0.0;
+    for (double x : v) w = lowest ? std::min(w, x) : std::max(w, x);
+    return w;
+  };
+  for (const ComparisonEntry& r : runs) {
+    const RunMetrics& m = r.metrics;
+    const double ttc = worst(m.min_ttc_s, true);
+    o << "| " << r.controller << " | " << F(m.time_below_delta_s, 1) << " | "
+      << (std::isinf(ttc) ? "never closing" : F(ttc, 2)) << " | " << F(worst(m.max_decel_mps2, false), 2)
+      << " | " << F(worst(m.max_jerk_mps3, false), 1) << " |";
+    if (physics) o << " " << F(worst(m.max_lateral_m, false), 3) << " | " << F(m.off_road_s, 1) << " |";
+    o << "\n";
+  }
+  if (physics) {
+    o << "\nOn the physics plant a collision is two chassis bodies touching; accelerations are the "
+         "realised ones.\n";
   }
   o << "\n## Controller time per step (paper Table IV)\n\n"
     << "| controller | mean [ms] | max [ms] | std [ms] | p99 [ms] | mean / " 

@@ -73,11 +73,12 @@ void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
   const VehicleLimits& lim = world_.limits;
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
-  // The driver model runs on its own past speeds, so its desired speed can leave the
-  // Jeep's real one behind (the learned driver asks for > 4 m/s^2 at launch, the Jeep
+  // The driver model's ARX runs on its own past speeds (its GP sees the Jeep's real
+  // speed), so its desired speed can leave the Jeep's real one behind (the learned driver asks for > 4 m/s^2 at launch, the Jeep
   // gives ~2.3 above 15 m/s). Following it as a speed trajectory, the driver's own
   // acceleration plus a gentle pull towards it, keeps the lagged pedal loop damped;
   // a dead-beat (v_desired - v) / T would give a loop gain of T^-1 * lag = 2.5 and ring.
+  driver_->PerceiveOwnSpeed(s->hv_v_mps);
   const double hv_v_desired = driver_->Step(s->av_v_mps[n - 1]);
   const double hv_a_desired = (hv_v_desired - hv_v_desired_prev_) / T;
   const double hv_v_desired_start = hv_v_desired_prev_;

@@ -22,24 +22,27 @@ TrackMesh::TrackMesh(const Track& track, btDiscreteDynamicsWorld* world, int gro
     const int last = std::min(rows - 1, first + rows_per_tile);  // tiles share their edge rows
     auto tile = std::make_unique<Tile>();
     const TrackPose o = track.At(track.start_s() + first * kSampleStepM);
-    btVector3 prev_l, prev_r;
+    const int cols = static_cast<int>(std::ceil(2.0 * w / kColumnM));
+    std::vector<btVector3> prev(cols + 1), row(cols + 1);
     for (int i = first; i <= last; ++i) {
       // Sample by index so every tile sees the same s values (no accumulation).
       const double s = std::min(track.end_s(), track.start_s() + i * kSampleStepM);
       const TrackPose p = track.At(s);
-      const double nx = -std::sin(p.heading_rad), ny = std::cos(p.heading_rad);
-      const btVector3 l(btScalar(p.x_m + w * nx - o.x_m), btScalar(p.y_m + w * ny - o.y_m),
-                        btScalar(p.z_m - o.z_m));
-      const btVector3 r(btScalar(p.x_m - w * nx - o.x_m), btScalar(p.y_m - w * ny - o.y_m),
-                        btScalar(p.z_m - o.z_m));
-      if (i > first) {
-        // Counter-clockwise seen from above: the normals point up.
-        tile->mesh.addTriangle(prev_r, r, l);
-        tile->mesh.addTriangle(prev_r, l, prev_l);
-        num_triangles_ += 2;
+      const double nx = -std::sin(p.heading_rad), ny = std::cos(p.heading_rad);  // to the left
+      for (int j = 0; j <= cols; ++j) {
+        const double d = -w + 2.0 * w * j / cols;  // right edge to left edge
+        row[j] = btVector3(btScalar(p.x_m + d * nx - o.x_m), btScalar(p.y_m + d * ny - o.y_m),
+                           btScalar(p.z_m - o.z_m));
       }
-      prev_l = l;
-      prev_r = r;
+      if (i > first) {
+        for (int j = 0; j < cols; ++j) {
+          // Counter-clockwise seen from above: the normals point up.
+          tile->mesh.addTriangle(prev[j], row[j], row[j + 1]);
+          tile->mesh.addTriangle(prev[j], row[j + 1], prev[j + 1]);
+          num_triangles_ += 2;
+        }
+      }
+      std::swap(prev, row);
     }
     tile->shape = std::make_unique<btBvhTriangleMeshShape>(&tile->mesh, true);
     btTransform t;

@@ -18,6 +18,9 @@ class TrackMesh {
   static constexpr double kTileLengthM = 50.0;
   static constexpr double kSampleStepM = 0.25;  // along s: resolves bumps of >= 1 m
   static constexpr double kShoulderM = 2.0;     // mesh beyond the paved half width
+  // Across the road the mesh is cut every kColumnM or less: long thin triangles have
+  // large bounding boxes on a bend, and every wheel ray would test dozens of them.
+  static constexpr double kColumnM = 1.0;
 
   // Adds the tiles to `world` with collision group and mask `group`.
   TrackMesh(const Track& track, btDiscreteDynamicsWorld* world, int group);
