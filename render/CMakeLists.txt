@@ -4,6 +4,8 @@ add_library(mixsim_render STATIC
   run_log.cc
   hud_font.cc
   scene_renderer.cc
+  road_mesh.cc
+  track.cc
   video_encoder.cc
   clip.cc
   plots.cc

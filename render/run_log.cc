@@ -87,6 +87,13 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
   if (log.vehicles.empty() || v_col.size() != p_col.size() || header[0] != "t_s") {
     throw std::runtime_error("trajectory.csv:1: unexpected header '" + lines[0] + "'");
   }
+  // Optional `<veh>_lateral_m` columns (curved-road runs); -1 where a vehicle has none.
+  std::vector<int> lat_col;
+  for (const std::string& veh : log.vehicles) {
+    const auto c = std::find(header.begin(), header.end(), veh + "_lateral_m");
+    lat_col.push_back(c == header.end() ? -1 : static_cast<int>(c - header.begin()));
+  }
+  const bool any_lateral = std::any_of(lat_col.begin(), lat_col.end(), [](int c) { return c >= 0; });
   for (size_t i = 1; i < lines.size(); ++i) {
     const std::vector<std::string> f = SplitCsv(lines[i]);
     const int ln = static_cast<int>(i) + 1;
@@ -103,6 +110,11 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
       r.a_mps2.push_back(v < a_col.size() ? Num(f[a_col[v]], "trajectory.csv", ln) : 0.0);
     }
     for (int c : gap_col) r.gap_m.push_back(Num(f[c], "trajectory.csv", ln));
+    if (any_lateral) {
+      for (int c : lat_col) {
+        r.lateral_m.push_back(c < 0 ? std::numeric_limits<double>::quiet_NaN() : Num(f[c], "trajectory.csv", ln));
+      }
+    }
     log.rows.push_back(std::move(r));
   }
   if (log.rows.empty()) throw std::runtime_error("trajectory.csv: no rows");
@@ -147,12 +159,47 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
     log.world_name = JsonString(m->second, "world_name");
     log.delta_m = JsonNumber(m->second, "delta_m");
   }
+  if (const auto t = files.find("track.csv"); t != files.end()) log.track = ParseTrackCsv(t->second);
   return log;
+}
+
+std::vector<TrackSample> ParseTrackCsv(const std::string& text) {
+  static const std::string kHeader = "s_m,x_m,y_m,z_m,heading_rad,half_width_m";
+  const std::vector<std::string> lines = Lines(text);
+  if (lines.empty()) throw std::runtime_error("track.csv: empty");
+  if (lines[0] != kHeader) {
+    throw std::runtime_error("track.csv:1: expected the header '" + kHeader + "', got '" + lines[0] + "'");
+  }
+  std::vector<TrackSample> track;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = SplitCsv(lines[i]);
+    const int ln = static_cast<int>(i) + 1;
+    const std::string at = "track.csv:" + std::to_string(ln) + ": ";
+    if (f.size() != 6) {
+      throw std::runtime_error(at + "expected 6 fields, got " + std::to_string(f.size()));
+    }
+    double v[6];
+    for (int c = 0; c < 6; ++c) {
+      v[c] = Num(f[c], "track.csv", ln);
+      if (!std::isfinite(v[c])) throw std::runtime_error(at + "expected a number, got '" + f[c] + "'");
+    }
+    const TrackSample t{v[0], v[1], v[2], v[3], v[4], v[5]};
+    if (!track.empty() && !(t.s_m > track.back().s_m)) {
+      throw std::runtime_error(at + "expected s_m to increase, got " + f[0] + " after " +
+                               SplitCsv(lines[i - 1])[0]);
+    }
+    if (!(t.half_width_m > 0)) throw std::runtime_error(at + "expected half_width_m > 0, got " + f[5]);
+    track.push_back(t);
+  }
+  if (track.size() < 2) {
+    throw std::runtime_error("track.csv: expected at least 2 samples, got " + std::to_string(track.size()));
+  }
+  return track;
 }
 
 RunLog LoadRunLog(const std::string& run_dir) {
   std::map<std::string, std::string> files;
-  for (const char* name : {"trajectory.csv", "plan.csv", "timing.csv", "manifest.json"}) {
+  for (const char* name : {"trajectory.csv", "plan.csv", "timing.csv", "manifest.json", "track.csv"}) {
     const std::filesystem::path p = std::filesystem::path(run_dir) / name;
     std::ifstream in(p, std::ios::binary);
     if (!in) continue;
@@ -186,6 +233,10 @@ FrameState FrameAt(const RunLog& log, double t_s) {
     f.v_mps.push_back(lerp(rows[k].v_mps[v], rows[k1].v_mps[v]));
   }
   for (size_t g = 0; g < rows[k].gap_m.size(); ++g) f.gap_m.push_back(lerp(rows[k].gap_m[g], rows[k1].gap_m[g]));
+  for (size_t v = 0; v < rows[k].lateral_m.size(); ++v) {
+    f.lateral_m.push_back(lerp(rows[k].lateral_m[v], rows[k1].lateral_m[v]));
+  }
+  if (!log.track.empty()) f.track = &log.track;
   // The final row has no step of its own: show the last step's plan and time.
   size_t kc = k;
   if (kc > 0 && std::isnan(log.controller_time_s[kc])) --kc;

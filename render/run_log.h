@@ -1,11 +1,13 @@
 // A run's logs as the renderer needs them, parsed from the files a run writes
-// (trajectory.csv, plan.csv, timing.csv, manifest.json). Read-only: nothing here
-// can change a logged number.
+// (trajectory.csv, plan.csv, timing.csv, manifest.json; track.csv on a curved road).
+// Read-only: nothing here can change a logged number.
 #pragma once
 
 #include <map>
 #include <string>
 #include <vector>
+
+#include "render/track.h"
 
 namespace mixsim::render {
 
@@ -13,6 +15,9 @@ struct LogRow {
   double t_s = 0.0, v_ref_mps = 0.0;
   std::vector<double> p_m, v_mps, a_mps2;  // per vehicle, AVs leader first then the HV
   std::vector<double> gap_m;               // gap_m[i]: vehicle i to vehicle i+1
+  // Per vehicle, signed offset from the centreline (+ left); NaN where `<veh>_lateral_m`
+  // is not logged, empty when no vehicle's is.
+  std::vector<double> lateral_m;
 };
 
 // One vehicle's plan from one control step: positions 1..N steps ahead.
@@ -28,6 +33,8 @@ struct RunLog {
   std::vector<double> controller_time_s;  // per row; NaN when missing
   std::string controller, world_name;
   double delta_m = 0.0;  // 0 when the manifest predates delta_m
+  // track.csv's centreline; empty for a straight road along x.
+  std::vector<TrackSample> track;
 
   double EndTime() const { return rows.empty() ? 0.0 : rows.back().t_s; }
 };
@@ -42,12 +49,18 @@ struct FrameState {
   double controller_time_s = 0.0;
   std::string controller;
   double delta_m = 0.0;
+  const std::vector<TrackSample>* track = nullptr;  // the log's; null on a straight road
+  std::vector<double> lateral_m;                    // per vehicle; empty or NaN when not logged
 };
 
 // `files` maps file name to content, as RunResult::files does. Throws
 // std::runtime_error naming the file and line on a malformed log.
 RunLog ParseRunLog(const std::map<std::string, std::string>& files);
 RunLog LoadRunLog(const std::string& run_dir);
+// track.csv alone (`text` is its content): header s_m,x_m,y_m,z_m,heading_rad,half_width_m,
+// then two rows or more with s strictly increasing. Throws std::runtime_error
+// "track.csv:LINE: ..." on the first malformed line.
+std::vector<TrackSample> ParseTrackCsv(const std::string& text);
 
 FrameState FrameAt(const RunLog& log, double t_s);
 

@@ -11,15 +11,11 @@
 #include <stdexcept>
 
 #include "render/hud_font.h"
+#include "render/road_mesh.h"
+#include "render/scene_mesh.h"
 
 namespace mixsim::render {
 namespace {
-
-// Vehicle body; a logged position is the vehicle's front bumper.
-constexpr float kCarLength = 4.6f, kCarWidth = 1.8f, kCarHeight = 1.3f;
-constexpr float kLaneY = -1.75f;  // the platoon drives in the right-hand lane (y is left)
-constexpr float kRoadHalfWidth = 3.6f;
-constexpr double kViewRange_m = 700.0;  // road drawn this far either side of the focus
 
 using Mat4 = std::array<float, 16>;  // column-major, as GL expects
 
@@ -42,54 +38,17 @@ Mat4 Perspective(float fovy_rad, float aspect, float n, float f) {
   return m;
 }
 
-struct Vec3 {
-  float x, y, z;
-};
-Vec3 Sub(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 Cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-float Dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 Norm(Vec3 a) {
-  const float l = std::sqrt(Dot(a, a));
-  return {a.x / l, a.y / l, a.z / l};
-}
-
 Mat4 LookAt(Vec3 eye, Vec3 at, Vec3 up) {
   const Vec3 f = Norm(Sub(at, eye)), s = Norm(Cross(f, up)), u = Cross(s, f);
   return {s.x, u.x, -f.x, 0, s.y, u.y, -f.y, 0, s.z, u.z, -f.z, 0,
           -Dot(s, eye), -Dot(u, eye), Dot(f, eye), 1};
 }
 
-struct SceneVertex {
-  float x, y, z, nx, ny, nz, r, g, b, a;
-};
 struct HudVertex {
   float x, y, u, v, r, g, b, a;  // u < 0: solid colour
 };
-struct Rgba {
-  float r, g, b, a;
-};
-
 const Rgba kAvColour{0.15f, 0.45f, 0.95f, 1}, kLeaderColour{0.10f, 0.30f, 0.75f, 1},
     kHvColour{0.95f, 0.50f, 0.10f, 1};
-
-class Mesh {
- public:
-  std::vector<SceneVertex> v;
-  void Quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 n, Rgba col) {
-    for (Vec3 p : {a, b, c, a, c, d}) v.push_back({p.x, p.y, p.z, n.x, n.y, n.z, col.r, col.g, col.b, col.a});
-  }
-  // A flat rectangle on the road at height z.
-  void Flat(float x0, float x1, float y0, float y1, float z, Rgba col) {
-    Quad({x0, y0, z}, {x1, y0, z}, {x1, y1, z}, {x0, y1, z}, {0, 0, 1}, col);
-  }
-  void Box(float x0, float x1, float y0, float y1, float z0, float z1, Rgba c) {
-    Quad({x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, {0, 0, 1}, c);
-    Quad({x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, {0, -1, 0}, c);
-    Quad({x1, y1, z0}, {x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {0, 1, 0}, c);
-    Quad({x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, {1, 0, 0}, c);
-    Quad({x0, y1, z0}, {x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {-1, 0, 0}, c);
-  }
-};
 
 const char* kSceneVs = R"(#version 330 core
 layout(location = 0) in vec3 pos;
@@ -262,72 +221,56 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
   double side_front = front;
   if (n >= 2 && side_distance(front - back) > 70.0f) side_front = f.p_m[n - 2];
   const double x0 = camera_ == Camera::kChase ? back : 0.5 * (side_front + back);
-  auto X = [x0](double x) { return static_cast<float>(x - x0); };
+  const std::unique_ptr<Road> road = f.track ? TrackRoad(*f.track, x0) : StraightRoad(x0);
+  // Vehicles keep to the right-hand lane unless a track run logs their offset.
+  auto lane = [&f](size_t v) {
+    const bool logged = f.track && v < f.lateral_m.size() && !std::isnan(f.lateral_m[v]);
+    return logged ? static_cast<float>(f.lateral_m[v]) : kLaneY;
+  };
 
+  // Behind and above the HV along its heading, or beside the platoon, square to the road.
   Mat4 view;
   if (camera_ == Camera::kChase) {
-    view = LookAt({-17.0f, kLaneY + 2.0f, 7.5f}, {30.0f, kLaneY, 0.0f}, {0, 0, 1});
+    const Frame hv = road->FrameAt(x0, n ? lane(n - 1) : kLaneY);
+    view = LookAt(hv.Point({-17.0f, 2.0f, 7.5f}), hv.Point({30.0f, 0.0f, 0.0f}), {0, 0, 1});
   } else {
     const float dist = std::min(70.0f, side_distance(side_front - back));
-    view = LookAt({0, kLaneY - dist, 0.2f * dist + 1.5f}, {0, kLaneY, 0.5f}, {0, 0, 1});
+    const Frame mid = road->FrameAt(x0, n ? lane(n - 1) : kLaneY);
+    view = LookAt(mid.Point({0, -dist, 0.2f * dist + 1.5f}), mid.Point({0, 0, 0.5f}), {0, 0, 1});
   }
   const Mat4 mvp = Mul(Perspective(0.61f, aspect, 0.5f, 3000.0f), view);
 
   Mesh opaque, translucent;
-  const float r0 = static_cast<float>(-kViewRange_m), r1 = static_cast<float>(kViewRange_m);
-  opaque.Flat(r0, r1, -400, 400, -0.03f, {0.32f, 0.45f, 0.28f, 1});                 // grass
-  opaque.Flat(r0, r1, -kRoadHalfWidth - 0.5f, kRoadHalfWidth + 0.5f, 0, {0.22f, 0.22f, 0.24f, 1});  // asphalt
-  const Rgba white{0.92f, 0.92f, 0.90f, 1}, yellow{0.95f, 0.82f, 0.25f, 1};
-  opaque.Flat(r0, r1, -kRoadHalfWidth, -kRoadHalfWidth + 0.15f, 0.01f, white);
-  opaque.Flat(r0, r1, kRoadHalfWidth - 0.15f, kRoadHalfWidth, 0.01f, white);
-  // Dashes and distance marks sit at fixed road coordinates, so they stream past.
-  const double first = std::floor((x0 - kViewRange_m) / 10.0) * 10.0;
-  std::vector<double> labels;
-  for (double x = first; x <= x0 + kViewRange_m; x += 10.0) {
-    const long m = std::lround(x);
-    if (m % 20 == 0) opaque.Flat(X(x), X(x) + 6.0f, -0.07f, 0.07f, 0.01f, white);  // centre dashes
-    if (m % 50 == 0) {
-      opaque.Flat(X(x) - 0.15f, X(x) + 0.15f, -kRoadHalfWidth - 0.5f, -kRoadHalfWidth + 0.6f, 0.012f, yellow);
-      if (m % 100 == 0) labels.push_back(x);
-    } else {
-      opaque.Flat(X(x) - 0.08f, X(x) + 0.08f, -kRoadHalfWidth - 0.45f, -kRoadHalfWidth - 0.1f, 0.012f, white);
-    }
-  }
+  road->Surface(&opaque);
+  const std::vector<double> labels = RoadMarks(*road, x0, &opaque);
   for (size_t v = 0; v < n; ++v) {
     const bool hv = v + 1 == n;
-    const Rgba c = hv ? kHvColour : v == 0 ? kLeaderColour : kAvColour;
-    const float xf = X(f.p_m[v]), xb = xf - kCarLength;
-    opaque.Box(xb, xf, kLaneY - kCarWidth / 2, kLaneY + kCarWidth / 2, 0.25f, 0.25f + 0.55f * kCarHeight, c);
-    const Rgba cabin{c.r * 0.55f, c.g * 0.55f, c.b * 0.6f, 1};
-    opaque.Box(xb + 1.1f, xf - 1.4f, kLaneY - kCarWidth / 2 + 0.12f, kLaneY + kCarWidth / 2 - 0.12f,
-               0.25f + 0.55f * kCarHeight, 0.25f + kCarHeight, cabin);
-    for (float wx : {xb + 0.8f, xf - 0.8f})  // wheels, as dark blocks under the body
-      opaque.Box(wx - 0.33f, wx + 0.33f, kLaneY - kCarWidth / 2 - 0.02f, kLaneY + kCarWidth / 2 + 0.02f, 0.0f,
-                 0.5f, {0.06f, 0.06f, 0.06f, 1});
+    road->Car(&opaque, f.p_m[v], lane(v), hv ? kHvColour : v == 0 ? kLeaderColour : kAvColour);
   }
   if (f.plan) {
     for (size_t v = 0; v < f.plan->size() && v < n; ++v) {
       const PlanTrack& tr = (*f.plan)[v];
       const bool hv = v + 1 == n;
+      const float y = lane(v);
       if (hv && !tr.p_m.empty()) {  // the whole envelope over the horizon, faintly
         double lo = tr.p_m[0], hi = tr.p_m[0];
         for (size_t i = 0; i < tr.p_m.size(); ++i) {
           lo = std::min(lo, tr.p_m[i] - 2.0 * tr.std_m[i]);
           hi = std::max(hi, tr.p_m[i] + 2.0 * tr.std_m[i]);
         }
-        translucent.Flat(X(lo), X(hi), kLaneY - 1.6f, kLaneY + 1.6f, 0.015f, {1.0f, 0.55f, 0.1f, 0.18f});
+        road->Band(&translucent, lo, hi, y - 1.6f, y + 1.6f, 0.015f, {1.0f, 0.55f, 0.1f, 0.18f});
       }
       for (size_t i = 0; i < tr.p_m.size(); ++i) {
-        const float x = X(tr.p_m[i]);
+        const double p = tr.p_m[i];
         if (hv) {
           // Mean ± 2σ, one translucent slab per step: overlaps darken where the steps agree.
           const float s2 = static_cast<float>(2.0 * tr.std_m[i]);
-          translucent.Flat(x - s2 - 0.1f, x + s2 + 0.1f, kLaneY - 1.6f, kLaneY + 1.6f, 0.02f + 0.001f * i,
-                           {1.0f, 0.55f, 0.1f, 0.2f});
-          translucent.Flat(x - 0.12f, x + 0.12f, kLaneY - 1.6f, kLaneY + 1.6f, 0.03f, {1.0f, 0.7f, 0.2f, 0.55f});
+          road->Patch(&translucent, p, -s2, s2, 0.1f, y - 1.6f, y + 1.6f, 0.02f + 0.001f * i,
+                      {1.0f, 0.55f, 0.1f, 0.2f});
+          road->Patch(&translucent, p, -0.12f, 0.12f, 0.0f, y - 1.6f, y + 1.6f, 0.03f, {1.0f, 0.7f, 0.2f, 0.55f});
         } else {
           const Rgba c = v == 0 ? kLeaderColour : kAvColour;
-          translucent.Flat(x - 0.25f, x + 0.25f, kLaneY - 0.9f, kLaneY + 0.9f, 0.04f, {c.r, c.g, c.b, 0.35f});
+          road->Patch(&translucent, p, -0.25f, 0.25f, 0.0f, y - 0.9f, y + 0.9f, 0.04f, {c.r, c.g, c.b, 0.35f});
         }
       }
     }
@@ -369,7 +312,8 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
   const float lh = font.pixel_height() * 1.25f, pad = font.pixel_height() * 0.6f;
   const float w = static_cast<float>(width_), h = static_cast<float>(height_);
   for (double x : labels) {  // distance labels, projected beside the road
-    const float p[4] = {X(x), -kRoadHalfWidth - 1.6f, 0.0f, 1.0f};
+    const Vec3 at = road->Point(x, -road->EdgeY() - 1.6f, 0.0f);
+    const float p[4] = {at.x, at.y, at.z, 1.0f};
     float c[4] = {0, 0, 0, 0};
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 4; ++k) c[r] += mvp[k * 4 + r] * p[k];
