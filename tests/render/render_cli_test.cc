@@ -5,6 +5,7 @@
 #include "tests/app/mixsim_process.h"
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,27 @@ TEST_F(RenderCli, RenderAndPlotAnExistingRun) {
   ASSERT_EQ(p.code, 0) << p.out;
   EXPECT_EQ(mixsim::render::PngSize((dir_ / "run" / "plots" / "gaps.png").string()), std::make_pair(1000, 560));
   EXPECT_EQ(Read(dir_ / "run" / "trajectory.csv"), before);
+}
+
+TEST_F(RenderCli, RenderFollowsATrackAndRejectsABadOne) {
+  const std::string run = (dir_ / "run").string();
+  ASSERT_EQ(Mixsim("run " + world_ + " --quiet --out " + run).code, 0);
+  std::string track = "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n";
+  for (int s = -100; s <= 200; ++s) {  // a gentle left bend from s = 0
+    const double a = s > 0 ? s / 200.0 : 0.0;
+    track += std::to_string(s) + "," + std::to_string(s > 0 ? 200 * std::sin(a) : s) + "," +
+             std::to_string(s > 0 ? 200 * (1 - std::cos(a)) : 0.0) + ",0.0," + std::to_string(a) + ",3.75\n";
+  }
+  std::ofstream(dir_ / "run" / "track.csv") << track;
+  const Result r = Mixsim("render " + run + " --video " + (dir_ / "chase.mp4").string() + " --size 160x96 --fps 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_GT(fs::file_size(dir_ / "chase.mp4"), 0u);
+
+  std::ofstream(dir_ / "run" / "track.csv") << "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n0,0,0,0,0,3.75\n1,1,0,0\n";
+  const Result bad = Mixsim("render " + run + " --video " + (dir_ / "bad.mp4").string() + " --size 160x96");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out, "track.csv:3: expected 6 fields, got 4\n");
+  EXPECT_FALSE(fs::exists(dir_ / "bad.mp4"));
 }
 
 TEST_F(RenderCli, BadCameraIsAUsageError) {
