@@ -29,6 +29,7 @@ class Straight final : public Road {
   explicit Straight(double focus_s) : x0_(focus_s) {}
   float EdgeY() const override { return kRoadHalfWidth; }
   bool Contains(double) const override { return true; }
+  bool TwoLanes() const override { return true; }
   void Surface(Mesh* m) const override {
     const float r0 = static_cast<float>(-kViewRange_m), r1 = static_cast<float>(kViewRange_m);
     m->Flat(r0, r1, -400, 400, -0.03f, kGrass);
@@ -66,6 +67,7 @@ class Curved final : public Road {
   }
   float EdgeY() const override { return half_width_ - 0.5f; }
   bool Contains(double s) const override { return s >= t_.front().s_m && s <= t_.back().s_m; }
+  bool TwoLanes() const override { return false; }
   void Surface(Mesh* m) const override {
     const double s0 = focus_ - kViewRange_m, s1 = focus_ + kViewRange_m;
     // Flat ground under the lowest point in view; a grass verge follows the road.
@@ -140,7 +142,7 @@ std::vector<double> RoadMarks(const Road& road, double focus_s, Mesh* m) {
   std::vector<double> labels;
   for (double x = first; x <= focus_s + kViewRange_m; x += 10.0) {
     const long k = std::lround(x);
-    if (k % 20 == 0) road.Patch(m, x, 0.0f, 6.0f, 0.0f, -0.07f, 0.07f, 0.01f, kWhite);  // centre dashes
+    if (k % 20 == 0 && road.TwoLanes()) road.Patch(m, x, 0.0f, 6.0f, 0.0f, -0.07f, 0.07f, 0.01f, kWhite);
     if (k % 50 == 0) {
       road.Patch(m, x, -0.15f, 0.15f, 0.0f, -e - 0.5f, -e + 0.6f, 0.012f, kYellow);
       if (k % 100 == 0 && road.Contains(x)) labels.push_back(x);

@@ -24,6 +24,10 @@ class Road {
   // The outer side of the edge lines; the asphalt goes on 0.5 m further.
   virtual float EdgeY() const = 0;
   virtual bool Contains(double s) const = 0;
+  // A two-lane road with the platoon in the right lane (the straight road), or one
+  // lane whose centreline the vehicles follow (a track: sim/track.h): no centre dashes,
+  // and vehicles without a logged lateral offset drawn on the centreline.
+  virtual bool TwoLanes() const = 0;
   // Grass, asphalt and edge lines within kViewRange_m of the focus.
   virtual void Surface(Mesh* m) const = 0;
   // A rectangle lying z above the road from s0 to s1 along it, y0 to y1 across.
@@ -43,7 +47,7 @@ std::unique_ptr<Road> StraightRoad(double focus_s);
 // `track` (two samples or more, see PoseAt) must outlive the road.
 std::unique_ptr<Road> TrackRoad(const std::vector<TrackSample>& track, double focus_s);
 
-// Centre dashes, a tick every 10 m and a yellow mark every 50 m, at fixed s so they
+// Centre dashes (two-lane roads), a tick every 10 m and a yellow mark every 50 m, at fixed s so they
 // stream past. Returns the s of the marks to label (every 100 m).
 std::vector<double> RoadMarks(const Road& road, double focus_s, Mesh* m);
 

@@ -222,20 +222,22 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
   if (n >= 2 && side_distance(front - back) > 70.0f) side_front = f.p_m[n - 2];
   const double x0 = camera_ == Camera::kChase ? back : 0.5 * (side_front + back);
   const std::unique_ptr<Road> road = f.track ? TrackRoad(*f.track, x0) : StraightRoad(x0);
-  // Vehicles keep to the right-hand lane unless a track run logs their offset.
-  auto lane = [&f](size_t v) {
+  // Vehicles keep to the right-hand lane of the straight road; on a track they drive
+  // its centreline, at their logged offset when the run has one.
+  const float default_lane = road->TwoLanes() ? kLaneY : 0.0f;
+  auto lane = [&f, default_lane](size_t v) {
     const bool logged = f.track && v < f.lateral_m.size() && !std::isnan(f.lateral_m[v]);
-    return logged ? static_cast<float>(f.lateral_m[v]) : kLaneY;
+    return logged ? static_cast<float>(f.lateral_m[v]) : default_lane;
   };
 
   // Behind and above the HV along its heading, or beside the platoon, square to the road.
   Mat4 view;
   if (camera_ == Camera::kChase) {
-    const Frame hv = road->FrameAt(x0, n ? lane(n - 1) : kLaneY);
+    const Frame hv = road->FrameAt(x0, n ? lane(n - 1) : default_lane);
     view = LookAt(hv.Point({-17.0f, 2.0f, 7.5f}), hv.Point({30.0f, 0.0f, 0.0f}), {0, 0, 1});
   } else {
     const float dist = std::min(70.0f, side_distance(side_front - back));
-    const Frame mid = road->FrameAt(x0, n ? lane(n - 1) : kLaneY);
+    const Frame mid = road->FrameAt(x0, n ? lane(n - 1) : default_lane);
     view = LookAt(mid.Point({0, -dist, 0.2f * dist + 1.5f}), mid.Point({0, 0, 0.5f}), {0, 0, 1});
   }
   const Mat4 mvp = Mul(Perspective(0.61f, aspect, 0.5f, 3000.0f), view);
