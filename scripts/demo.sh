@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds the release preset, runs the emergency-braking world
 # with a clip and its plots, then compares the controllers (report.md, report.html and
-# overlaid plots). Extra arguments are passed to `mixsim run`.
+# overlaid plots), and runs the Bullet test track with a clip. Extra arguments are
+# passed to the first `mixsim run`.
 # Usage: scripts/demo.sh [mixsim run options...]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -17,8 +18,11 @@ out=results/emergency_braking
   --video clip.mp4 "$@"
 "$mixsim" plot "$out" --quiet
 "$mixsim" compare worlds/emergency_braking.yaml --out "${out}_compare" --force --quiet
+track=results/test_track
+"$mixsim" run worlds/test_track.yaml --out "$track" --force --set output.write_plan=true --video clip.mp4
 
 echo "demo: run results   $(pwd)/$out/"
 echo "demo: clip          $(pwd)/$out/clip.mp4"
 echo "demo: plots         $(pwd)/$out/plots/"
 echo "demo: comparison    $(pwd)/${out}_compare/report.html (and report.md, plots/)"
+echo "demo: test track    $(pwd)/$track/ (Bullet plant, clip.mp4)"
