@@ -99,5 +99,14 @@ TEST(TrackWorld, TestTrackCompletesWithEveryVehicleOnTheRoad) {
               std::max({m.max_lateral_m[0], m.max_lateral_m[1], m.max_lateral_m[2]}));
 }
 
+TEST(TrackWorld, RunsAreByteIdentical) {
+  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml",
+                                {"controller.name=acc", "duration_s=40"});
+  const RunResult a = RunWorld(w, kPlugins);
+  const RunResult b = RunWorld(w, kPlugins);
+  EXPECT_EQ(a.files.at("trajectory.csv"), b.files.at("trajectory.csv"));
+  EXPECT_EQ(a.files.at("track.csv"), b.files.at("track.csv"));
+}
+
 }  // namespace
 }  // namespace mixsim
