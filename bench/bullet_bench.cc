@@ -21,9 +21,10 @@ void Run(const mixsim::WorldSpec& w, const char* label) {
   const mixsim::RunResult r = mixsim::RunWorld(w, {MIXSIM_PLUGIN_DIR});
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double ctrl = r.metrics.controller_time.mean_s * static_cast<double>(r.metrics.steps);
-  std::printf("%-28s %3zu vehicles  sim %6.1f s  wall %6.2f s  RTF %7.1fx  (physics only %7.1fx)  collisions %d\n",
+  std::printf("%-28s %3zu vehicles  sim %6.1f s  wall %6.2f s  RTF %7.1fx  (physics only %7.1fx)  "
+              "controller %.3f ms/step  collisions %d\n",
               label, w.avs.size() + 1, r.metrics.sim_time_s, wall, r.metrics.sim_time_s / wall,
-              r.metrics.sim_time_s / (wall - ctrl), r.metrics.collisions);
+              r.metrics.sim_time_s / (wall - ctrl), 1e3 * r.metrics.controller_time.mean_s, r.metrics.collisions);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 // Both plugins are loaded from the build tree, as `mixsim run` does.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,14 @@
 namespace mixsim {
 namespace {
 
+// CPU time of this thread [s]: on a shared machine it leaves out the time the host
+// runs others, which wall time counts.
+double ThreadCpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 class Shadowed final : public Controller {
  public:
   Shadowed(Controller* main, Controller* shadow) : main_(main), shadow_(shadow) {}
@@ -28,11 +37,16 @@ class Shadowed final : public Controller {
   void Step(const Observation& obs, Command* cmd, Diagnostics* diag) override {
     Command c;
     Diagnostics d;
+    const double c0 = ThreadCpuS();
     auto t0 = std::chrono::steady_clock::now();
     shadow_->Step(obs, &c, &d);
     auto t1 = std::chrono::steady_clock::now();
+    const double c1 = ThreadCpuS();
     main_->Step(obs, cmd, diag);
     auto t2 = std::chrono::steady_clock::now();
+    const double c2 = ThreadCpuS();
+    shadow_cpu_s += c1 - c0;
+    main_cpu_s += c2 - c1;
     shadow_s.push_back(std::chrono::duration<double>(t1 - t0).count());
     main_s.push_back(std::chrono::duration<double>(t2 - t1).count());
     shadow_iters += d.iterations;
@@ -40,15 +54,16 @@ class Shadowed final : public Controller {
   }
   std::vector<double> main_s, shadow_s;
   long main_iters = 0, shadow_iters = 0;
+  double main_cpu_s = 0, shadow_cpu_s = 0;
 
  private:
   Controller* main_;
   Controller* shadow_;
 };
 
-void Row(const char* name, const TimingStats& t, double iters) {
-  std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.2f |\n", name, 1e3 * t.mean_s, 1e3 * t.max_s,
-              1e3 * t.std_s, 1e3 * t.p99_s, iters);
+void Row(const char* name, const TimingStats& t, double iters, double cpu_mean_s) {
+  std::printf("| %s | %.3f | %.3f | %.3f | %.3f | %.2f | %.3f |\n", name, 1e3 * t.mean_s, 1e3 * t.max_s,
+              1e3 * t.std_s, 1e3 * t.p99_s, iters, 1e3 * cpu_mean_s);
 }
 
 int Main(int argc, char** argv) {
@@ -77,9 +92,10 @@ int Main(int argc, char** argv) {
   const TimingStats g = ComputeTimingStats(both.main_s), n = ComputeTimingStats(both.shadow_s);
   std::printf("%s under gp_mpc (%zu steps; nominal_mpc shadowed on the same observations)\n\n",
               base.name.c_str(), both.main_s.size());
-  std::printf("| controller | mean ms | max ms | std ms | p99 ms | iterations |\n|---|---:|---:|---:|---:|---:|\n");
-  Row("nominal_mpc", n, static_cast<double>(both.shadow_iters) / steps);
-  Row("gp_mpc", g, static_cast<double>(both.main_iters) / steps);
+  std::printf("| controller | mean ms | max ms | std ms | p99 ms | iterations | mean CPU ms |\n"
+              "|---|---:|---:|---:|---:|---:|---:|\n");
+  Row("nominal_mpc", n, static_cast<double>(both.shadow_iters) / steps, both.shadow_cpu_s / steps);
+  Row("gp_mpc", g, static_cast<double>(both.main_iters) / steps, both.main_cpu_s / steps);
   std::printf("\nGP-MPC / nominal mean time: %.3f (overhead %+.1f %%); paper Table IV: 1.046\n",
               g.mean_s / n.mean_s, 100.0 * (g.mean_s / n.mean_s - 1.0));
   return 0;

@@ -8,7 +8,7 @@
 //             [--cold] [--trace] [--param key=value]...
 //
 // One markdown table row per case: wall time of Controller::Step (steady_clock;
-// max CPU ms is the same step's largest thread CPU time),
+// mean and max CPU ms are the steps' thread CPU time),
 // Ipopt iterations, unsuccessful solves, fallbacks, steps whose plan needed the
 // (17g) slack, and the smallest gaps, so that the times are known to come from a
 // controller that works. --trace prints one line per step on stderr.
@@ -57,7 +57,7 @@ double ThreadCpuMs() {
 }
 
 struct Result {
-  double mean_ms = 0, std_ms = 0, p99_ms = 0, max_ms = 0, max_cpu_ms = 0, iters_mean = 0;
+  double mean_ms = 0, std_ms = 0, p99_ms = 0, max_ms = 0, mean_cpu_ms = 0, max_cpu_ms = 0, iters_mean = 0;
   int failures = 0, fallbacks = 0, slack_steps = 0;
   double min_av_gap_m = INFINITY, min_hv_gap_m = INFINITY, max_slack_m = 0;
 };
@@ -118,7 +118,9 @@ Result Run(const Case& c, const KeyValues& extra, bool trace) {
     const auto t0 = std::chrono::steady_clock::now();
     ctrl->Step(obs, &cmd, &diag);
     const auto t1 = std::chrono::steady_clock::now();
-    r.max_cpu_ms = std::max(r.max_cpu_ms, ThreadCpuMs() - c0);
+    const double cpu_ms = ThreadCpuMs() - c0;
+    r.mean_cpu_ms += cpu_ms / steps;
+    r.max_cpu_ms = std::max(r.max_cpu_ms, cpu_ms);
     times_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     iters += diag.iterations;
     if (!IsSuccess(diag.status)) ++r.failures;
@@ -219,16 +221,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> forms = {formulation};
   if (formulation == "both") forms = {"full", "condensed"};
 
-  std::printf("| N | N_a | QP | mean ms | std ms | p99 ms | max ms | max CPU ms | iters | failures | fallbacks "
+  std::printf("| N | N_a | QP | mean ms | std ms | p99 ms | max ms | mean CPU ms | max CPU ms | iters | failures | fallbacks "
               "| slack steps | max slack m | min AV gap m | min HV gap m |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [n, na] : sizes) {
     for (const std::string& f : forms) {
       const Case c{n, na, f};
       try {
         const Result r = Run(c, extra, trace);
-        std::printf("| %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.1f | %d | %d | %d | %.2f | %.2f | %.2f |\n",
-                    n, na, Resolved(c), r.mean_ms, r.std_ms, r.p99_ms, r.max_ms, r.max_cpu_ms, r.iters_mean, r.failures,
+        std::printf("| %d | %d | %s | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.1f | %d | %d | %d | %.2f | %.2f | %.2f |\n",
+                    n, na, Resolved(c), r.mean_ms, r.std_ms, r.p99_ms, r.max_ms, r.mean_cpu_ms, r.max_cpu_ms, r.iters_mean, r.failures,
                     r.fallbacks, r.slack_steps, r.max_slack_m, na > 1 ? r.min_av_gap_m : NAN, r.min_hv_gap_m);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "mpc_bench: %s\n", e.what());

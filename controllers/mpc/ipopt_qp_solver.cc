@@ -5,9 +5,37 @@
 #include <exception>
 #include <string>
 
+#include <time.h>
+
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
+#include <coin/IpUtils.hpp>
+
+// Ipopt 3.11.9 times every task it runs (each evaluation, each linear solve, each
+// iteration, the convergence test) with CpuTime() and SysTime(), each one
+// getrusage() system call, and has no option to turn that off (3.14's
+// timing_statistics does not exist yet). On the paper's MPC that is about 150
+// getrusage() calls per control step, 2.3 us each on this VM: a third to a half
+// of a step (docs/performance.md).
+// Ipopt calls both through its PLT, so these definitions take their place in any
+// process that links this library, the plugins included: a plugin's own exported
+// symbols come before its dependencies' in the lookup scope of its dlopen group.
+// They feed only Ipopt's timing statistics (never printed or read here) and its
+// max_cpu_time test (left at the default 1e6 s): CPU time becomes the monotonic
+// wall clock (a vDSO read, no system call), system time zero. Nothing Ipopt
+// computes depends on them. Where another copy of Ipopt's functions wins the lookup
+// (an executable that itself links Ipopt and defines nothing), Ipopt simply keeps
+// its own: slower, the same results. The IpoptClock test (tests/controllers/
+// gp_mpc_test.cc) checks that both plugins export them.
+namespace Ipopt {
+__attribute__((visibility("default"))) Number CpuTime() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<Number>(ts.tv_sec) + 1e-9 * static_cast<Number>(ts.tv_nsec);
+}
+__attribute__((visibility("default"))) Number SysTime() { return 0.0; }
+}  // namespace Ipopt
 
 namespace mixsim {
 namespace {
