@@ -72,5 +72,26 @@ TEST(PaperComparison, Wltp) {
   EXPECT_EQ(nom.solver_failures + gp.solver_failures, 0);
 }
 
+// The same comparison on the Bullet plant, on the curved, bumpy test track (issue 4):
+// GP-MPC keeps >= Δ where the nominal MPC dips below it, no chassis touches and no car
+// leaves the road. The report carries the physics columns.
+TEST(PhysicsComparison, TestTrack) {
+  const auto r = Compare("test_track");
+  const RunMetrics& nom = r[0].metrics;
+  const RunMetrics& gp = r[1].metrics;
+  ExpectNear(nom, {864.97, 866.96, 866.64, 9.82}, "nominal_mpc");
+  ExpectNear(gp, {881.34, 883.34, 879.80, 11.07}, "gp_mpc");
+  EXPECT_GT(gp.min_gap_av_hv_m, nom.min_gap_av_hv_m);
+  EXPECT_GE(gp.min_gap_av_hv_m, 10.0);
+  EXPECT_EQ(nom.collisions + gp.collisions, 0);
+  EXPECT_EQ(nom.off_road_s + gp.off_road_s, 0.0);
+  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml");
+  const std::string md = ComparisonMarkdown(w, r);
+  EXPECT_NE(md.find("| controller | time below Δ [s] | min TTC [s] | max decel [m/s²] | max jerk [m/s³] | "
+                    "max lateral [m] | off road [s] |"),
+            std::string::npos)
+      << md;
+}
+
 }  // namespace
 }  // namespace mixsim
