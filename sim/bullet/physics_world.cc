@@ -113,8 +113,11 @@ int PhysicsWorld::AddVehicle(const VehicleParams& p, double front_s_m, double v0
   tuning.m_suspensionStiffness = btScalar(p.suspension_stiffness);
   tuning.m_suspensionCompression = btScalar(p.damping_compression);
   tuning.m_suspensionDamping = btScalar(p.damping_relaxation);
-  // The tyre force is ours (Drivetrain); Bullet's friction clip must never bite first.
-  tuning.m_frictionSlip = 10.0f;
+  // Bullet's side friction holds the car in bends; its friction clip, sqrt((Fx/2)^2 +
+  // Fy^2) <= frictionSlip Fz, is the tyre's peak mu, so a car too fast for a bend
+  // slides (and shows as off the road). The longitudinal force is ours (Drivetrain,
+  // <= mu Fz), which the clip's halved Fx never cuts alone.
+  tuning.m_frictionSlip = btScalar(p.tyre.mu * mu_scale_);
   tuning.m_maxSuspensionTravelCm = 50.0f;
   tuning.m_maxSuspensionForce = btScalar(4.0 * p.mass_kg * kGravity);
   c->vehicle = std::make_unique<btRaycastVehicle>(tuning, c->body.get(), &b_->raycaster);

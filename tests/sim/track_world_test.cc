@@ -50,6 +50,23 @@ TEST(TrackWorld, PurePursuitHoldsTheCentrelineThroughABend) {
   EXPECT_NEAR(w.FrontS(0) - 0.0, distance, 0.02 * distance);
 }
 
+// The same bend at 25 m/s asks for 15.6 m/s^2 of side force, beyond the tyres' 0.9 g:
+// the car slides wide (Bullet's friction clip is the tyre's peak mu).
+TEST(TrackWorld, TooFastForTheBendSlidesOffTheRoad) {
+  RoadSpec road;
+  road.track.start_s_m = -10.0;
+  road.track.segments = {{60.0, 0.0}, {kPi * 40.0, 1.0 / 40.0}, {150.0, 0.0}};
+  PhysicsWorld w(road, 1e-3);
+  const VehicleParams p = VehiclePreset("lincoln_mkz_hybrid");
+  w.AddVehicle(p, 0.0, 25.0);
+  double max_lateral = 0.0;
+  for (int k = 0; k < 6000; ++k) {
+    w.Step();
+    max_lateral = std::max(max_lateral, std::abs(w.LateralM(0)));
+  }
+  EXPECT_GT(max_lateral, road.track.half_width_m);
+}
+
 // A car crossing a bump rises on its suspension and comes back down.
 TEST(TrackWorld, BumpsMoveTheChassis) {
   RoadSpec road;
