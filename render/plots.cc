@@ -169,6 +169,24 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
     add("gaps_near_delta.png", "Gaps near Δ", "gap [m]", gaps, delta,
         "[" + std::to_string(delta - 3) + ":" + std::to_string(delta + 6) + "]");
   }
+  // A physics run (trajectory.csv has the plant's low level): how well each vehicle
+  // did what was asked of it, and how far it strayed from the road's centreline.
+  if (!compare) {
+    const std::string csv = fs::absolute(fs::path(dir) / "trajectory.csv").string();
+    std::string header;
+    std::getline(std::ifstream(csv) >> std::ws, header);
+    if (header.find("," + veh[0] + "_a_cmd_mps2,") != std::string::npos) {
+      std::vector<Series> low, lateral;
+      for (size_t v = 0; v < n; ++v) {
+        const std::string asked = v + 1 < n ? " commanded" : " driver-desired";
+        low.push_back(Column(csv, veh[v] + "_a_cmd_mps2", veh[v] + asked, VehicleColour(v, n), 2));
+        low.push_back(Column(csv, veh[v] + "_a_achieved_mps2", veh[v] + " achieved", VehicleColour(v, n), 1));
+        lateral.push_back(Column(csv, veh[v] + "_lateral_m", veh[v], VehicleColour(v, n), 1));
+      }
+      add("low_level.png", "Commanded and achieved accelerations", "acceleration [m/s²]", low, 0);
+      add("lateral.png", "Offset from the road centreline", "lateral offset [m]", lateral, 0);
+    }
+  }
   RunGnuplot(script, out);
   return files;
 }

@@ -1,6 +1,7 @@
 // Figures like the paper's Figs. 7-12, drawn by gnuplot (a subprocess) from a run's
 // or a comparison's CSV files: speeds with the reference, positions, gaps with the
-// Δ line (and, zoomed, near Δ), and AV accelerations.
+// Δ line (and, zoomed, near Δ), and AV accelerations; for a physics run also the
+// commanded against the achieved accelerations and the offsets from the centreline.
 #pragma once
 
 #include <string>
