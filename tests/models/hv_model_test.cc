@@ -228,6 +228,34 @@ TEST(GpDriver, MeanModeAddsTheGpMeanAtThePreviousOutput) {
   }
 }
 
+// On a physics plant the GP sees the car's real speed, while the ARX keeps its own
+// history (how each was identified): the same recursion with `prev` the perceived speed.
+TEST(GpDriver, PerceivedSpeedFeedsTheGpNotTheArx) {
+  const std::shared_ptr<const HvModel> m = TrainedModel();
+  GpDriver d(m, {GpKind::kFitc, GpDriverMode::kMean, 1, false});
+  d.Reset(15.0, 15.0);
+  History4 y, u;
+  y.fill(15.0);
+  u.fill(15.0);
+  for (int k = 0; k < 50; ++k) {
+    const double real = 14.0 + 0.02 * k;  // the car lags its driver
+    d.PerceiveOwnSpeed(real);
+    const double av = 15.0 + 5.0 * std::sin(0.05 * k);
+    const double got = d.Step(av);
+    const double a[2] = {real, av};
+    PushHistory(&u, av);
+    const double v_arx = ArxPredict(m->arx(), y, u);
+    PushHistory(&y, v_arx);
+    ASSERT_EQ(got, std::max(0.0, v_arx + m->fitc().Predict(a).mean)) << k;
+  }
+  ArxDriver arx(m->arx());
+  arx.Reset(15.0, 15.0);
+  const double free_step = arx.Step(16.0);
+  arx.Reset(15.0, 15.0);
+  arx.PerceiveOwnSpeed(3.0);
+  EXPECT_EQ(arx.Step(16.0), free_step);  // the ARX alone ignores it
+}
+
 TEST(GpDriver, SampleModeIsReproduciblePerSeedAndDiffersAcrossSeeds) {
   const std::shared_ptr<const HvModel> m = TrainedModel();
   for (const GpKind kind : {GpKind::kFitc, GpKind::kExact}) {
