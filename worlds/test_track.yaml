@@ -23,7 +23,8 @@ hv:
   # start, so the platoon runs off the track; FITC also has the better rollout RMSE (docs/hv_model.md).
   driver: {model: ../models/hv_hitl.yaml, gp: fitc, mode: mean}
 
-# Stop-and-go: three stops and two crawls; the lead covers ~800 m.
+# Stop-and-go: three stops and two crawls (~800 m at the reference; the MPCs run ~70 m further,
+# pushed ahead by the human behind).
 reference:
   type: linear
   points:
