@@ -31,6 +31,7 @@ struct PhysicsWorld::Car {
   double throttle = 0.0, brake = 0.0;
   // Where the car is, updated after every step (Locate).
   double front_s = 0.0, lateral = 0.0, rear_s = 0.0, cg_s = 0.0;
+  double grade = 0.0;  // road grade under the centre of gravity
   double steer = 0.0;
   Car(const VehicleParams& params, double mu)
       : p(params),
@@ -165,7 +166,6 @@ void PhysicsWorld::Step() {
                   : 0.0;
     }
     const double v = Speed(static_cast<int>(&c - cars_.data()));
-    const double grade = track_ ? track_->GradeRad(c->cg_s) : grade_rad_;
     if (track_) {
       const btTransform& t = c->body->getWorldTransform();
       const btVector3 fwd = t.getBasis().getColumn(0);
@@ -186,7 +186,7 @@ void PhysicsWorld::Step() {
       c->vehicle->setBrake(0, w);
     }
     // Drag and rolling resistance act on the chassis; the grade is in gravity.
-    const double resist = AeroDragN(p, v, kAirDensity) + RollingResistanceN(p, v, grade, kGravity);
+    const double resist = AeroDragN(p, v, kAirDensity) + RollingResistanceN(p, v, c->grade, kGravity);
     const btVector3 fwd = c->body->getWorldTransform().getBasis().getColumn(0);
     c->body->applyCentralForce(fwd * btScalar(-resist));
   }
@@ -214,6 +214,7 @@ void PhysicsWorld::Locate(Car* c) const {
   const btVector3 fwd = t.getBasis().getColumn(0);
   const VehicleParams& p = c->p;
   if (!track_) {
+    c->grade = grade_rad_;
     c->cg_s = offset_m_ + t.getOrigin().x();
     c->front_s = c->cg_s + p.CgToFrontBumper();
     c->lateral = t.getOrigin().y() + fwd.y() * btScalar(p.CgToFrontBumper());
@@ -225,6 +226,7 @@ void PhysicsWorld::Locate(Car* c) const {
   track_->Project(front.x(), front.y(), c->front_s, &c->front_s, &c->lateral);
   track_->Project(t.getOrigin().x(), t.getOrigin().y(), c->cg_s, &c->cg_s, &lateral_cg);
   track_->Project(rear.x(), rear.y(), c->rear_s, &c->rear_s, &lateral_rear);
+  c->grade = track_->GradeRad(c->cg_s);
 }
 
 void PhysicsWorld::Rebase() {
@@ -242,7 +244,7 @@ void PhysicsWorld::Rebase() {
 
 double PhysicsWorld::FrontS(int i) const { return cars_[i]->front_s; }
 double PhysicsWorld::LateralM(int i) const { return cars_[i]->lateral; }
-double PhysicsWorld::GradeRad(int i) const { return track_ ? track_->GradeRad(cars_[i]->cg_s) : grade_rad_; }
+double PhysicsWorld::GradeRad(int i) const { return cars_[i]->grade; }
 double PhysicsWorld::SteerRad(int i) const { return cars_[i]->steer; }
 
 int PhysicsWorld::WheelsInContact(int i) const {

@@ -17,13 +17,19 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const std::vector<std::string> kPlugins = {MIXSIM_PLUGIN_DIR};
 
+// 60 m straight, a left half turn of radius 40 m, 150 m straight.
+RoadSpec BendRoad() {
+  RoadSpec road;
+  road.track.start_s_m = -10.0;
+  road.track.segments = {{60.0, 0.0}, {kPi * 40.0, 1.0 / 40.0}, {150.0, 0.0}};
+  return road;
+}
+
 // One MKZ holding 12 m/s from a straight into a left half turn of radius 40 m and on
 // into a straight: it stays within 0.3 m of the centreline, and its arc-length
 // position advances with its speed.
 TEST(TrackWorld, PurePursuitHoldsTheCentrelineThroughABend) {
-  RoadSpec road;
-  road.track.start_s_m = -10.0;
-  road.track.segments = {{60.0, 0.0}, {kPi * 40.0, 1.0 / 40.0}, {150.0, 0.0}};
+  const RoadSpec road = BendRoad();
   PhysicsWorld w(road, 1e-3);
   const VehicleParams p = VehiclePreset("lincoln_mkz_hybrid");
   w.AddVehicle(p, 0.0, 12.0);
@@ -53,9 +59,7 @@ TEST(TrackWorld, PurePursuitHoldsTheCentrelineThroughABend) {
 // The same bend at 25 m/s asks for 15.6 m/s^2 of side force, beyond the tyres' 0.9 g:
 // the car slides wide (Bullet's friction clip is the tyre's peak mu).
 TEST(TrackWorld, TooFastForTheBendSlidesOffTheRoad) {
-  RoadSpec road;
-  road.track.start_s_m = -10.0;
-  road.track.segments = {{60.0, 0.0}, {kPi * 40.0, 1.0 / 40.0}, {150.0, 0.0}};
+  const RoadSpec road = BendRoad();
   PhysicsWorld w(road, 1e-3);
   const VehicleParams p = VehiclePreset("lincoln_mkz_hybrid");
   w.AddVehicle(p, 0.0, 25.0);
