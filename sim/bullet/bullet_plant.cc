@@ -74,8 +74,8 @@ void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
   // The driver model's ARX runs on its own past speeds (its GP sees the Jeep's real
-  // speed), so its desired speed can leave the Jeep's real one behind (the learned driver asks for > 4 m/s^2 at launch, the Jeep
-  // gives ~2.3 above 15 m/s). Following it as a speed trajectory, the driver's own
+  // speed), so its desired speed can leave the Jeep's real one behind (the learned
+  // driver asks for > 4 m/s^2 at launch, the Jeep gives ~2.3 above 15 m/s). Following it as a speed trajectory, the driver's own
   // acceleration plus a gentle pull towards it, keeps the lagged pedal loop damped;
   // a dead-beat (v_desired - v) / T would give a loop gain of T^-1 * lag = 2.5 and ring.
   driver_->PerceiveOwnSpeed(s->hv_v_mps);

@@ -32,6 +32,7 @@ struct PhysicsWorld::Car {
   // Where the car is, updated after every step (Locate).
   double front_s = 0.0, lateral = 0.0, rear_s = 0.0, cg_s = 0.0;
   double grade = 0.0;  // road grade under the centre of gravity
+  double rear_x = 0.0, rear_y = 0.0, heading = 0.0;  // rear axle and yaw (track only)
   double steer = 0.0;
   Car(const VehicleParams& params, double mu)
       : p(params),
@@ -167,11 +168,8 @@ void PhysicsWorld::Step() {
     }
     const double v = Speed(static_cast<int>(&c - cars_.data()));
     if (track_) {
-      const btTransform& t = c->body->getWorldTransform();
-      const btVector3 fwd = t.getBasis().getColumn(0);
-      const btVector3 rear = t.getOrigin() - fwd * btScalar(p.wheelbase_m - p.cg_to_front_axle_m);
-      c->steer = PurePursuitSteerRad(*track_, steering_, rear.x(), rear.y(), std::atan2(fwd.y(), fwd.x()),
-                                     c->rear_s, v, p.wheelbase_m);
+      c->steer = PurePursuitSteerRad(*track_, steering_, c->rear_x, c->rear_y, c->heading, c->rear_s, v,
+                                     p.wheelbase_m);
       c->vehicle->setSteeringValue(btScalar(c->steer), 0);
       c->vehicle->setSteeringValue(btScalar(c->steer), 1);
     }
@@ -227,6 +225,9 @@ void PhysicsWorld::Locate(Car* c) const {
   track_->Project(t.getOrigin().x(), t.getOrigin().y(), c->cg_s, &c->cg_s, &lateral_cg);
   track_->Project(rear.x(), rear.y(), c->rear_s, &c->rear_s, &lateral_rear);
   c->grade = track_->GradeRad(c->cg_s);
+  c->rear_x = rear.x();
+  c->rear_y = rear.y();
+  c->heading = std::atan2(fwd.y(), fwd.x());
 }
 
 void PhysicsWorld::Rebase() {
