@@ -71,6 +71,32 @@ TEST(TrackWorld, TooFastForTheBendSlidesOffTheRoad) {
   EXPECT_GT(max_lateral, road.track.half_width_m);
 }
 
+// The mesh is where the geometry says: a car held at rest far along a hilly bend (in a
+// late tile, on a 3 % grade) rides as high above Track::HeightM as it does on the plane.
+TEST(TrackWorld, MeshMatchesTheTrackGeometry) {
+  const VehicleParams p = VehiclePreset("jeep_grand_cherokee");
+  PhysicsWorld flat(RoadSpec{}, 1e-3);
+  flat.AddVehicle(p, 0.0, 0.0);
+  RoadSpec road;
+  road.track.segments = {{300.0, 0.0}, {400.0, 1.0 / 300.0}, {300.0, -1.0 / 200.0}};
+  road.track.elevation = {{0.0, 0.0}, {1000.0, 30.0}};
+  PhysicsWorld hill(road, 1e-3);
+  hill.AddVehicle(p, 800.0, 0.0);
+  for (int k = 0; k < 3000; ++k) {
+    flat.SetPedals(0, 0.0, 0.3);
+    hill.SetPedals(0, 0.0, 0.3);
+    flat.Step();
+    hill.Step();
+  }
+  EXPECT_NEAR(hill.GradeRad(0), std::atan(0.03), 1e-6);
+  EXPECT_NEAR(hill.Height(0), flat.Height(0), 0.02);
+  std::printf("[ info ] ride height on the hill %.4f m, on the plane %.4f m, s %.4f m\n", hill.Height(0),
+              flat.Height(0), hill.FrontS(0));
+  EXPECT_NEAR(hill.FrontS(0), 800.0, 0.05);  // held by the brake, not sliding down
+  EXPECT_LT(std::abs(hill.LateralM(0)), 0.05);
+  EXPECT_EQ(hill.WheelsInContact(0), 4);
+}
+
 // A car crossing a bump rises on its suspension and comes back down.
 TEST(TrackWorld, BumpsMoveTheChassis) {
   RoadSpec road;
