@@ -20,9 +20,10 @@ out=results/emergency_braking
 "$mixsim" compare worlds/emergency_braking.yaml --out "${out}_compare" --force --quiet
 track=results/test_track
 "$mixsim" run worlds/test_track.yaml --out "$track" --force --set output.write_plan=true --video clip.mp4
+"$mixsim" plot "$track" --quiet
 
 echo "demo: run results   $(pwd)/$out/"
 echo "demo: clip          $(pwd)/$out/clip.mp4"
 echo "demo: plots         $(pwd)/$out/plots/"
 echo "demo: comparison    $(pwd)/${out}_compare/report.html (and report.md, plots/)"
-echo "demo: test track    $(pwd)/$track/ (Bullet plant, clip.mp4)"
+echo "demo: test track    $(pwd)/$track/ (Bullet plant: clip.mp4, plots/ with low_level.png)"
