@@ -135,7 +135,7 @@ TEST(TrackWorld, TestTrackCompletesWithEveryVehicleOnTheRoad) {
     EXPECT_GT(m.distance_m[i], 700.0) << "vehicle " << i;  // the whole stop-and-go profile
   }
   EXPECT_LT(m.distance_m[0] + w.avs[0].p0_m, track.end_s());  // the lead stayed on the track
-  // The run exercised the curves: some step steered beyond 2.5 degrees each way.
+  // The log carries the steering, and the run writes the centreline for the renderer.
   std::istringstream csv(r.files.at("trajectory.csv"));
   std::string header;
   std::getline(csv, header);
