@@ -43,6 +43,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MixsimDeps)
 include(MixsimHelpers)
 
+add_subdirectory(common)
 add_subdirectory(models)
 add_subdirectory(controllers)
 add_subdirectory(sim)

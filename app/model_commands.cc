@@ -109,13 +109,13 @@ void Pool(const RunScores& r, RunScores* p) {
 std::string Json(const RunScores& s) {
   std::ostringstream o;
   o << "{\"file\": \"" << s.file << "\", \"n\": " << s.n
-    << ", \"rmse_arx\": " << FormatDouble(s.arx.Rmse())
-    << ", \"rmse_onestep_exact\": " << FormatDouble(s.onestep_exact.Rmse())
-    << ", \"rmse_onestep_fitc\": " << FormatDouble(s.onestep_fitc.Rmse())
-    << ", \"rmse_rollout_exact\": " << FormatDouble(s.rollout_exact.Rmse())
-    << ", \"rmse_rollout_fitc\": " << FormatDouble(s.rollout_fitc.Rmse())
-    << ", \"coverage_2sigma_exact\": " << FormatDouble(s.Coverage(s.inside_exact))
-    << ", \"coverage_2sigma_fitc\": " << FormatDouble(s.Coverage(s.inside_fitc)) << "}";
+    << ", \"rmse_arx\": " << FormatShortest(s.arx.Rmse())
+    << ", \"rmse_onestep_exact\": " << FormatShortest(s.onestep_exact.Rmse())
+    << ", \"rmse_onestep_fitc\": " << FormatShortest(s.onestep_fitc.Rmse())
+    << ", \"rmse_rollout_exact\": " << FormatShortest(s.rollout_exact.Rmse())
+    << ", \"rmse_rollout_fitc\": " << FormatShortest(s.rollout_fitc.Rmse())
+    << ", \"coverage_2sigma_exact\": " << FormatShortest(s.Coverage(s.inside_exact))
+    << ", \"coverage_2sigma_fitc\": " << FormatShortest(s.Coverage(s.inside_fitc)) << "}";
   return o.str();
 }
 
@@ -218,8 +218,8 @@ int EvaluateCommand(const EvaluateArgs& a) {
       for (size_t i = 0; i < loro.size(); ++i) o << "    " << Json(loro[i]) << (i + 1 < loro.size() ? ",\n" : "\n");
       o << "  ], \"pooled\": " << Json(loro_pooled) << "},\n";
     }
-    o << "  \"prediction_ns_per_point\": {\"fitc\": " << FormatDouble(std::round(ns_fitc))
-      << ", \"exact\": " << FormatDouble(std::round(ns_exact)) << "}\n}\n";
+    o << "  \"prediction_ns_per_point\": {\"fitc\": " << FormatShortest(std::round(ns_fitc))
+      << ", \"exact\": " << FormatShortest(std::round(ns_exact)) << "}\n}\n";
     WriteAtomically(a.json, o.str());
   }
   return 0;

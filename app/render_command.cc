@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 #include "render/clip.h"
 #include "render/html_report.h"
 #include "render/plots.h"

@@ -52,6 +52,10 @@ class Shadowed final : public Controller {
     shadow_iters += d.iterations;
     main_iters += diag->iterations;
   }
+  void Reset() override {
+    main_->Reset();
+    shadow_->Reset();
+  }
   std::vector<double> main_s, shadow_s;
   long main_iters = 0, shadow_iters = 0;
   double main_cpu_s = 0, shadow_cpu_s = 0;

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 
 namespace mixsim {
 namespace {

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 
 namespace mixsim {
 

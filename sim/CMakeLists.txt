@@ -12,13 +12,11 @@ add_library(mixsim_sim STATIC
   track_loader.cc
   world_spec.cc
   world_loader.cc
-  yaml_params.cc
   plugin_loader.cc
   kinematic_plant.cc
   simulation.cc
   metrics.cc
   output.cc
-  sha256.cc
   runner.cc
   comparison.cc
   bullet/presets.cc

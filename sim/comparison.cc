@@ -40,7 +40,7 @@ std::string ComparisonJson(const WorldSpec& world, const std::vector<ComparisonE
   const double base = runs.empty() ? 0.0 : runs.front().metrics.controller_time.mean_s;
   for (size_t i = 0; i < runs.size(); ++i) {
     const double ratio = base > 0.0 ? runs[i].metrics.controller_time.mean_s / base : 0.0;
-    o << (i ? ", " : "") << "\"" << runs[i].controller << "\": " << FormatDouble(ratio);
+    o << (i ? ", " : "") << "\"" << runs[i].controller << "\": " << FormatShortest(ratio);
   }
   o << "}\n}\n";
   return o.str();

@@ -10,24 +10,16 @@
 #include <random>
 #include <sstream>
 
-#include "sim/sha256.h"
+#include "common/sha256.h"
 #include "sim/version.h"
 
 namespace mixsim {
 namespace fs = std::filesystem;
 
-std::string FormatDouble(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  if (v == 0.0) return "0";  // also folds -0 into 0
-  char buf[32];
-  auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, p);
-}
-
 namespace {
 
 // JSON numbers cannot be inf/nan: those become null.
-std::string JsonNum(double v) { return std::isfinite(v) ? FormatDouble(v) : "null"; }
+std::string JsonNum(double v) { return std::isfinite(v) ? FormatShortest(v) : "null"; }
 
 std::string JsonStr(const std::string& s) {
   std::string o = "\"";
@@ -82,33 +74,33 @@ void TrajectoryLogger::OnStart(const WorldSpec& world, const SimState& state) {
 
 void TrajectoryLogger::Row(const SimState& s, const StepRecord* rec) {
   std::string& o = csv_;
-  o += FormatDouble(s.t_s);
+  o += FormatShortest(s.t_s);
   o += ',';
-  o += FormatDouble(world_->reference.profile.At(s.t_s));
+  o += FormatShortest(world_->reference.profile.At(s.t_s));
   const int n = static_cast<int>(s.av_p_m.size());
   for (int i = 0; i <= n; ++i) {
     const bool hv = i == n;
-    o += ',' + FormatDouble(hv ? s.hv_p_m : s.av_p_m[i]);
-    o += ',' + FormatDouble(hv ? s.hv_v_mps : s.av_v_mps[i]);
+    o += ',' + FormatShortest(hv ? s.hv_p_m : s.av_p_m[i]);
+    o += ',' + FormatShortest(hv ? s.hv_v_mps : s.av_v_mps[i]);
     o += ',';
-    if (rec) o += FormatDouble(hv ? rec->hv_a_mps2 : rec->command.av_a_mps2[i]);
+    if (rec) o += FormatShortest(hv ? rec->hv_a_mps2 : rec->command.av_a_mps2[i]);
   }
-  for (double g : Gaps(s)) o += ',' + FormatDouble(g);
+  for (double g : Gaps(s)) o += ',' + FormatShortest(g);
   if (rec) {
     const Diagnostics& d = rec->diagnostics;
     o += ',';
     o += ToString(d.status);
     o += ',' + std::to_string(d.iterations) + ',' + (d.fallback_used ? "1" : "0") + ',' +
-         FormatDouble(d.slack_max_m);
+         FormatShortest(d.slack_max_m);
   } else {
     o += ",,,,";
   }
   if (telemetry_) {
     for (const VehicleTelemetry& t : s.telemetry) {
-      o += ',' + FormatDouble(t.a_cmd_mps2) + ',' + FormatDouble(t.a_achieved_mps2) + ',' +
-           FormatDouble(t.throttle) + ',' + FormatDouble(t.brake) + ',' + std::to_string(t.gear) +
-           ',' + FormatDouble(t.engine_rpm) + ',' + FormatDouble(t.lateral_m) + ',' +
-           FormatDouble(t.steer_rad) + ',' + FormatDouble(t.ride_height_m) + ',' +
+      o += ',' + FormatShortest(t.a_cmd_mps2) + ',' + FormatShortest(t.a_achieved_mps2) + ',' +
+           FormatShortest(t.throttle) + ',' + FormatShortest(t.brake) + ',' + std::to_string(t.gear) +
+           ',' + FormatShortest(t.engine_rpm) + ',' + FormatShortest(t.lateral_m) + ',' +
+           FormatShortest(t.steer_rad) + ',' + FormatShortest(t.ride_height_m) + ',' +
            std::to_string(t.wheels_in_contact);
     }
   }
@@ -117,7 +109,7 @@ void TrajectoryLogger::Row(const SimState& s, const StepRecord* rec) {
 
 void TrajectoryLogger::OnStep(const SimState& before, const StepRecord& rec) {
   Row(before, &rec);
-  timing_ += FormatDouble(rec.t_s) + ',' + FormatDouble(rec.controller_time_s) + '\n';
+  timing_ += FormatShortest(rec.t_s) + ',' + FormatShortest(rec.controller_time_s) + '\n';
   if (world_->output.write_plan && rec.diagnostics.plan_steps > 0) {
     const Diagnostics& d = rec.diagnostics;
     const std::vector<std::string> names = VehicleNames(world_->NumAvs());
@@ -127,8 +119,8 @@ void TrajectoryLogger::OnStep(const SimState& before, const StepRecord& rec) {
       for (int i = 0; i < d.plan_steps; ++i) {
         const double p = v < n ? d.plan_av_p_m[v * d.plan_steps + i] : d.plan_hv_p_m[i];
         const double sd = v < n || d.plan_hv_std_m.empty() ? 0.0 : d.plan_hv_std_m[i];
-        plan_ += FormatDouble(rec.t_s) + ',' + names[v] + ',' + std::to_string(i + 1) + ',' +
-                 FormatDouble(p) + ',' + FormatDouble(sd) + '\n';
+        plan_ += FormatShortest(rec.t_s) + ',' + names[v] + ',' + std::to_string(i + 1) + ',' +
+                 FormatShortest(p) + ',' + FormatShortest(sd) + '\n';
       }
     }
   }
@@ -144,9 +136,9 @@ std::string TrackCsv(const Track& track) {
   for (int i = 0; i <= n; ++i) {
     const double s = std::min(track.end_s(), track.start_s() + i);
     const TrackPose p = track.At(s);
-    o += FormatDouble(s) + ',' + FormatDouble(p.x_m) + ',' + FormatDouble(p.y_m) + ',' +
-         FormatDouble(p.z_m) + ',' + FormatDouble(p.heading_rad) + ',' +
-         FormatDouble(track.half_width_m()) + '\n';
+    o += FormatShortest(s) + ',' + FormatShortest(p.x_m) + ',' + FormatShortest(p.y_m) + ',' +
+         FormatShortest(p.z_m) + ',' + FormatShortest(p.heading_rad) + ',' +
+         FormatShortest(track.half_width_m()) + '\n';
   }
   return o;
 }

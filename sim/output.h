@@ -6,13 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "common/format.h"
 #include "sim/metrics.h"
 #include "sim/simulation.h"
 
 namespace mixsim {
-
-// Shortest decimal text that reads back to the same double (std::to_chars).
-std::string FormatDouble(double v);
 
 // trajectory.csv: one row per state t_0 .. t_K; a row's acceleration, solver and
 // slack fields describe the step from that state (empty on the final row).

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 
 namespace mixsim {
 namespace {

@@ -7,7 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sim/track.h"
-#include "sim/yaml_params.h"
+#include "common/yaml_params.h"
 
 namespace mixsim {
 

@@ -9,7 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sim/track_loader.h"
-#include "sim/yaml_params.h"
+#include "common/yaml_params.h"
 
 namespace mixsim {
 namespace {

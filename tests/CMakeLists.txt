@@ -1,5 +1,5 @@
 mixsim_add_test(arx_test SOURCES models/arx_test.cc LIBS mixsim_models)
-mixsim_add_test(params_test SOURCES controllers/params_test.cc LIBS mixsim_controller_api)
+mixsim_add_test(params_test SOURCES common/params_test.cc LIBS mixsim_common)
 mixsim_add_test(mpc_test SOURCES controllers/mpc_test.cc LIBS mixsim_mpc)
 mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)
 mixsim_add_test(world_loader_test SOURCES sim/world_loader_test.cc LIBS mixsim_sim)
@@ -37,3 +37,10 @@ mixsim_add_test(plots_test SOURCES render/plots_test.cc LIBS mixsim_render)
 mixsim_add_test(render_cli_test SOURCES render/render_cli_test.cc LIBS mixsim_render LABELS osmesa)
 add_dependencies(render_cli_test mixsim)
 mixsim_add_test(metrics_test SOURCES sim/metrics_test.cc LIBS mixsim_sim)
+
+# The layering rule of README.md (common <- models <- controllers <- sim <- render <- app).
+add_test(NAME layer_check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME layer_check_selftest
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/check_layers_test.sh
+                 ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
+set_tests_properties(layer_check layer_check_selftest PROPERTIES LABELS lint)

@@ -25,6 +25,7 @@ class Acc final : public Controller {
   Acc(const ControllerContext& ctx, const AccConfig& cfg) : ctx_(ctx), cfg_(cfg) {}
 
   int PreviewSteps() const override { return 1; }
+  void Reset() override {}  // stateless
 
   void Step(const Observation& obs, Command* cmd, Diagnostics* diag) override {
     const int n = ctx_.num_avs;

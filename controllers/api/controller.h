@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "controllers/api/params.h"
+#include "common/params.h"
 
 namespace mixsim {
 
-inline constexpr std::uint32_t kControllerApiVersion = 1;
+inline constexpr std::uint32_t kControllerApiVersion = 2;
 
 struct VehicleLimits {
   double v_min_mps = 0.0;
@@ -100,6 +100,10 @@ class Controller {
   virtual int PreviewSteps() const = 0;
   // Must not throw for run-time trouble: report it in Diagnostics.
   virtual void Step(const Observation& obs, Command* cmd, Diagnostics* diag) = 0;
+  // Forgets everything learned during a run (warm starts, plans, filters), so that the
+  // next Step() behaves exactly as the first one after creation did: a reset and rerun
+  // gives the same bytes as a fresh controller.
+  virtual void Reset() = 0;
 };
 
 // Creates a controller; throws ConfigError for bad parameters.

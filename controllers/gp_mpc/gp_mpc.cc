@@ -1,5 +1,6 @@
 #include "controllers/gp_mpc/gp_mpc.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "controllers/gp_mpc/normal_quantile.h"
@@ -14,6 +15,12 @@ GpMpc::GpMpc(const ControllerContext& ctx, const MpcConfig& mpc, const GpMpcConf
   hv_.mean_offset_mps.assign(n, 0.0);
   hv_.variance_m2ps2.assign(n, 0.0);
   hv_.quantile = NormalQuantile(cfg.p_def);
+}
+
+void GpMpc::Reset() {
+  mpc_.Reset();
+  std::fill(hv_.mean_offset_mps.begin(), hv_.mean_offset_mps.end(), 0.0);
+  std::fill(hv_.variance_m2ps2.begin(), hv_.variance_m2ps2.end(), 0.0);
 }
 
 void GpMpc::InputsAt(const Observation& obs, int j, double* v_hv, double* v_av) const {

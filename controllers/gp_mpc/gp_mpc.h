@@ -26,6 +26,7 @@ class GpMpc final : public Controller {
         std::shared_ptr<const HvModel> model);
   int PreviewSteps() const override { return mpc_.horizon_steps(); }
   void Step(const Observation& obs, Command* cmd, Diagnostics* diag) override;
+  void Reset() override;
 
   // The correction used by the last Step(), for tests.
   const HvCorrection& last_correction() const { return hv_; }

@@ -6,7 +6,7 @@
 #include <array>
 #include <string>
 
-#include "controllers/api/params.h"
+#include "common/params.h"
 #include "models/arx.h"
 
 namespace mixsim {

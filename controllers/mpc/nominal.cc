@@ -16,6 +16,7 @@ class NominalMpc final : public Controller {
   void Step(const Observation& obs, Command* cmd, Diagnostics* diag) override {
     mpc_.Step(obs, HvCorrection{}, cmd, diag);
   }
+  void Reset() override { mpc_.Reset(); }
 
  private:
   PlatoonMpc mpc_;

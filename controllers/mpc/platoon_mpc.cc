@@ -38,6 +38,21 @@ PlatoonMpc::PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg)
   x_full_.assign(qp_.structure().num_vars, 0.0);
 }
 
+void PlatoonMpc::Reset() {
+  // A new solver, so that nothing Ipopt keeps between solves carries over.
+  solver_ = std::make_unique<IpoptQpSolver>(solver_structure(), SolverOptions(cfg_));
+  full_data_ = QpData{};
+  condensed_data_ = QpData{};
+  iterate_ = QpIterate{};
+  start_ = QpIterate{};
+  shifted_ = QpIterate{};
+  result_ = QpResult{};
+  x_full_.assign(qp_.structure().num_vars, 0.0);
+  plan_ = MpcPlan{};
+  has_plan_ = false;
+  plan_age_ = 0;
+}
+
 bool PlatoonMpc::ObservationUsable(const Observation& obs, std::string* why) const {
   const size_t na = static_cast<size_t>(ctx_.num_avs);
   if (obs.av_p_m.size() != na || obs.av_v_mps.size() != na) {

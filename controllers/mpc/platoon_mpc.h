@@ -38,6 +38,9 @@ class PlatoonMpc {
   const MpcConfig& config() const { return cfg_; }
   const PlatoonQp& qp() const { return qp_; }
 
+  // Back to the state right after construction: no plan, no warm start.
+  void Reset();
+
   // Never throws: solver trouble is reported in diag and handled by the fallback.
   void Step(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 
 namespace mixsim {
 namespace {

@@ -25,6 +25,7 @@ class Scripted final : public Controller {
   void Step(const Observation& obs, Command* cmd, Diagnostics*) override {
     cmd->av_a_mps2 = {obs.step < 10 ? 2.0 : -1.0, 0.5};
   }
+  void Reset() override {}
 };
 
 constexpr const char* kTwoAvs = R"(dt_s: 0.1

@@ -1,4 +1,4 @@
-// Errors in user input (world files, controller parameters, model files).
+// Errors in user input (world files, controller parameters, model files, CSV logs).
 // Bad input throws ConfigError; the CLI prints what() and exits with code 2.
 #pragma once
 
@@ -25,20 +25,5 @@ class ConfigError : public std::runtime_error {
       : std::runtime_error(FormatConfigError(mark, key_path, what)) {}
   explicit ConfigError(const std::string& message) : std::runtime_error(message) {}
 };
-
-inline std::string FormatConfigError(const SourceMark& mark, std::string_view key_path,
-                                     std::string_view what) {
-  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on chained operator+.
-  std::string out;
-  out.append(mark.file);
-  if (mark.line > 0) {
-    out.append(":").append(std::to_string(mark.line));
-    out.append(":").append(std::to_string(mark.col));
-  }
-  if (!out.empty()) out.append(": ");
-  if (!key_path.empty()) out.append(key_path).append(": ");
-  out.append(what);
-  return out;
-}
 
 }  // namespace mixsim

@@ -1,4 +1,4 @@
-#include "sim/yaml_params.h"
+#include "common/yaml_params.h"
 
 #include <charconv>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "controllers/api/params.h"
+#include "common/params.h"
 
 #include <gtest/gtest.h>
 

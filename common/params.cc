@@ -1,4 +1,4 @@
-#include "controllers/api/params.h"
+#include "common/params.h"
 
 #include <algorithm>
 #include <charconv>

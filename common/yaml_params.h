@@ -8,7 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "controllers/api/params.h"
+#include "common/params.h"
 
 namespace mixsim {
 

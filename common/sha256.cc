@@ -1,4 +1,4 @@
-#include "sim/sha256.h"
+#include "common/sha256.h"
 
 #include <array>
 #include <cstdint>

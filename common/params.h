@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "controllers/api/config_error.h"
+#include "common/error.h"
 
 namespace mixsim {
 

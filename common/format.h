@@ -1,0 +1,16 @@
+// Number formatting, one rule each, for every file and table the project writes.
+#pragma once
+
+#include <string>
+
+namespace mixsim {
+
+// Shortest decimal text that reads back to the same double (std::to_chars): "0" for
+// both zeros, "nan", "inf", "-inf" for the non-finite. Locale-independent.
+std::string FormatShortest(double v);
+
+// Fixed-point with `decimals` digits after the point ("12.30"); "nan", "inf", "-inf"
+// for the non-finite; "-0.00" is printed as "0.00". Locale-independent.
+std::string FormatFixed(double v, int decimals);
+
+}  // namespace mixsim
