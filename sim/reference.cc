@@ -1,18 +1,15 @@
 #include "sim/reference.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
+#include "common/csv.h"
 #include "common/error.h"
 
 namespace mixsim {
@@ -87,58 +84,6 @@ std::vector<double> PchipSlopes(const std::vector<double>& x, const std::vector<
   d[n - 1] = PchipEndSlope(h[n - 2], h[n - 3], del[n - 2], del[n - 3]);
   return d;
 }
-
-// ---- CSV reading -------------------------------------------------------------------
-
-struct Field {
-  std::string_view text;  // trimmed of spaces and tabs
-  int col = 1;            // 1-based column of its first character
-};
-
-std::vector<Field> SplitFields(std::string_view line) {
-  std::vector<Field> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = std::min(line.find(',', start), line.size());
-    std::size_t b = start, e = end;
-    while (b < e && (line[b] == ' ' || line[b] == '\t')) ++b;
-    while (e > b && (line[e - 1] == ' ' || line[e - 1] == '\t')) --e;
-    fields.push_back({line.substr(b, e - b), static_cast<int>(b) + 1});
-    if (end == line.size()) break;
-    start = end + 1;
-  }
-  return fields;
-}
-
-bool IsBlank(std::string_view line) {
-  return line.find_first_not_of(" \t") == std::string_view::npos;
-}
-
-class CsvReader {
- public:
-  explicit CsvReader(const std::string& path) : path_(path) {}
-
-  [[noreturn]] void Fail(int line, int col, const std::string& what) const {
-    throw ConfigError(SourceMark{path_, line, col}, "", what);
-  }
-
-  double Number(int line, const Field& f) const {
-    double value = 0.0;
-    const char* first = f.text.data();
-    const char* last = first + f.text.size();
-    const auto [ptr, ec] = std::from_chars(first, last, value);
-    if (f.text.empty() || ec != std::errc() || ptr != last) {
-      Fail(line, f.col, "expected a number, got '" + std::string(f.text) + "'");
-    }
-    if (!std::isfinite(value)) {
-      Fail(line, f.col, "expected a finite number, got '" + std::string(f.text) + "'");
-    }
-    return value;
-  }
-
- private:
-  const std::string& path_;
-};
 
 }  // namespace
 
@@ -215,75 +160,41 @@ double ReferenceProfile::At(double t_s) const {
 // ---- CSV profiles -----------------------------------------------------------------
 
 ProfileSamples ReadProfileCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open file");
-  const CsvReader csv(path);
-
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
-    lines.push_back(std::move(line));
-  }
-  // Blank lines at the end (an editor's trailing newline) carry no data.
-  while (!lines.empty() && IsBlank(lines.back())) lines.pop_back();
-  if (lines.empty()) {
-    csv.Fail(1, 1, "expected a header line with t_s and v_mps or speed_kmh, got an empty file");
-  }
-
-  // Header. A UTF-8 byte-order mark (spreadsheet exports) is not part of the name.
-  std::string_view header = lines[0];
-  if (header.substr(0, 3) == "\xEF\xBB\xBF") header.remove_prefix(3);
-  const std::vector<Field> names = SplitFields(header);
+  const CsvTable csv = CsvTable::Read(path);
   int t_col = -1, v_col = -1;
   bool kmh = false;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    const std::string_view name = names[i].text;
+  for (std::size_t i = 0; i < csv.num_columns(); ++i) {
+    const std::string& name = csv.header()[i];
     const bool is_t = name == "t_s";
     const bool is_v = name == "v_mps" || name == "speed_kmh";
     if (!is_t && !is_v) continue;  // other columns are allowed and ignored
     int& slot = is_t ? t_col : v_col;
     if (slot >= 0) {
-      csv.Fail(1, names[i].col,
+      csv.Fail(CsvTable::kHeader, static_cast<int>(i),
                "expected one " + std::string(is_t ? "time column t_s" : "speed column (v_mps or speed_kmh)") +
-                   ", got a second one '" + std::string(name) + "'");
+                   ", got a second one '" + name + "'");
     }
     slot = static_cast<int>(i);
     if (name == "speed_kmh") kmh = true;
   }
   if (t_col < 0 || v_col < 0) {
-    csv.Fail(1, 1, "expected a header with columns t_s and v_mps (or speed_kmh), got '" +
-                       std::string(header) + "'");
+    std::string header;
+    for (const std::string& h : csv.header()) header.append(header.empty() ? "" : ",").append(h);
+    csv.Fail(CsvTable::kHeader, 0,
+             "expected a header with columns t_s and v_mps (or speed_kmh), got '" + header + "'");
   }
-  const std::size_t n_fields = names.size();
 
   ProfileSamples out;
-  out.t_s.reserve(lines.size() - 1);
-  out.v_mps.reserve(lines.size() - 1);
-  std::string_view prev_t_text;
-  for (std::size_t li = 1; li < lines.size(); ++li) {
-    const int line_no = static_cast<int>(li) + 1;
-    const std::string_view line = lines[li];
-    if (IsBlank(line)) {
-      csv.Fail(line_no, 1, "expected " + std::to_string(n_fields) + " fields, got an empty line");
-    }
-    const std::vector<Field> fields = SplitFields(line);
-    if (fields.size() != n_fields) {
-      // Point at the first surplus field, or just past the end when fields are missing.
-      const int col = fields.size() > n_fields ? fields[n_fields].col
-                                               : static_cast<int>(line.size()) + 1;
-      csv.Fail(line_no, col,
-               "expected " + std::to_string(n_fields) + " fields, got " + std::to_string(fields.size()));
-    }
-    const Field& tf = fields[static_cast<std::size_t>(t_col)];
-    const Field& vf = fields[static_cast<std::size_t>(v_col)];
-    const double t = csv.Number(line_no, tf);
-    const double v = csv.Number(line_no, vf);
+  out.t_s.reserve(csv.num_rows());
+  out.v_mps.reserve(csv.num_rows());
+  for (std::size_t r = 0; r < csv.num_rows(); ++r) {
+    const double t = csv.Number(r, t_col);
+    const double v = csv.Number(r, v_col);
     if (!out.t_s.empty() && !(t > out.t_s.back())) {
-      csv.Fail(line_no, tf.col, "expected t_s to increase strictly, got " + std::string(tf.text) +
-                                    " after " + std::string(prev_t_text));
+      csv.Fail(r, t_col, "expected t_s to increase strictly, got " + std::string(csv.Text(r, t_col)) +
+                             " after " + std::string(csv.Text(r - 1, t_col)));
     }
-    if (v < 0.0) csv.Fail(line_no, vf.col, "expected a speed >= 0, got " + std::string(vf.text));
-    prev_t_text = tf.text;
+    if (v < 0.0) csv.Fail(r, v_col, "expected a speed >= 0, got " + std::string(csv.Text(r, v_col)));
     out.t_s.push_back(t);
     out.v_mps.push_back(kmh ? v / 3.6 : v);
   }

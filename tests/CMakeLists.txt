@@ -1,6 +1,13 @@
 mixsim_add_test(arx_test SOURCES models/arx_test.cc LIBS mixsim_models)
-mixsim_add_test(params_test SOURCES common/params_test.cc LIBS mixsim_common)
-mixsim_add_test(mpc_test SOURCES controllers/mpc_test.cc LIBS mixsim_mpc)
+# common/: one test per source file.
+foreach(t error params csv format sha256)
+  mixsim_add_test(${t}_test SOURCES common/${t}_test.cc LIBS mixsim_common)
+endforeach()
+# controllers/mpc/: one test per source file, sharing tests/controllers/mpc/fixtures.h.
+foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config nominal)
+  mixsim_add_test(${t}_test SOURCES controllers/mpc/${t}_test.cc LIBS mixsim_mpc)
+endforeach()
+mixsim_add_test(acc_test SOURCES controllers/acc_test.cc LIBS mixsim_acc)
 mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)
 mixsim_add_test(world_loader_test SOURCES sim/world_loader_test.cc LIBS mixsim_sim)
 mixsim_add_test(plugin_loader_test SOURCES sim/plugin_loader_test.cc LIBS mixsim_sim)

@@ -1,1 +1,6 @@
-mixsim_add_controller(acc SOURCES acc.cc)
+# The controller core is a static library, so tests can drive it without the plugin;
+# the plugin is the core plus its registration.
+add_library(mixsim_acc STATIC acc.cc)
+target_link_libraries(mixsim_acc PUBLIC mixsim_controller_api)
+set_target_properties(mixsim_acc PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+mixsim_add_controller(acc SOURCES register.cc LIBS mixsim_acc)

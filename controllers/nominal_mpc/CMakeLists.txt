@@ -1,1 +1,1 @@
-mixsim_add_controller(nominal_mpc SOURCES nominal_mpc.cc LIBS mixsim_mpc)
+mixsim_add_controller(nominal_mpc SOURCES register.cc LIBS mixsim_mpc)

@@ -400,15 +400,13 @@ TEST_F(ProfileCsvTest, MissingFile) {
     ReadProfileCsv(path);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open file");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot read the file");
   }
 }
 
 TEST_F(ProfileCsvTest, EmptyFile) {
-  EXPECT_EQ(ErrorOf(""),
-            path_ + ":1:1: expected a header line with t_s and v_mps or speed_kmh, got an empty file");
-  EXPECT_EQ(ErrorOf("\n\n"),
-            path_ + ":1:1: expected a header line with t_s and v_mps or speed_kmh, got an empty file");
+  EXPECT_EQ(ErrorOf(""), path_ + ":1:1: expected a header line, got an empty file");
+  EXPECT_EQ(ErrorOf("\n\n"), path_ + ":1:1: expected a header line, got an empty file");
 }
 
 TEST_F(ProfileCsvTest, HeaderWithoutTheColumns) {
@@ -427,11 +425,11 @@ TEST_F(ProfileCsvTest, TwoSpeedColumns) {
 }
 
 TEST_F(ProfileCsvTest, NotANumber) {
-  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1,abc\n"), path_ + ":3:3: expected a number, got 'abc'");
-  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1x,2\n"), path_ + ":3:1: expected a number, got '1x'");
-  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1,\n"), path_ + ":3:3: expected a number, got ''");
+  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1,abc\n"), path_ + ":3:3: v_mps: expected a finite number, got 'abc'");
+  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1x,2\n"), path_ + ":3:1: t_s: expected a finite number, got '1x'");
+  EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1,\n"), path_ + ":3:3: v_mps: expected a finite number, got ''");
   EXPECT_EQ(ErrorOf("t_s,v_mps\n0,1\n1,  nan\n"),
-            path_ + ":3:5: expected a finite number, got 'nan'");
+            path_ + ":3:5: v_mps: expected a finite number, got 'nan'");
 }
 
 TEST_F(ProfileCsvTest, TimesMustIncreaseStrictly) {

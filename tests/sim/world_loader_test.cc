@@ -122,7 +122,7 @@ TEST(WorldLoader, BadPluginName) {
 
 TEST(WorldLoader, MissingFiles) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "type: steps", "type: csv\n  file: nope.csv")),
-            "nope.csv: cannot open file");
+            "nope.csv: cannot read the file");
   try {
     LoadWorld("/nonexistent/world.yaml");
     FAIL();
@@ -143,7 +143,8 @@ TEST(WorldLoader, MalformedCsvProfileReportsItsLine) {
                "w.yaml", dir.string());
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "p.csv").string() + ":3:3: expected a number, got 'x'");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "p.csv").string() + ":3:3: v_mps: expected a finite number, got 'x'");
   }
 }
 
