@@ -31,16 +31,16 @@ double ClampToLimits(const VehicleLimits& lim, double dt_s, double v, double a) 
 }  // namespace
 
 bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const Observation& obs,
-                       const std::vector<double>& acc, int horizon, int offset, double tol) {
+                       const std::vector<double>& accel_mps2, int horizon, int offset, double tol) {
   const int na = ctx.num_avs;
   const int steps = horizon - offset;
-  if (steps <= 0 || static_cast<int>(acc.size()) != na * horizon) return false;
+  if (steps <= 0 || static_cast<int>(accel_mps2.size()) != na * horizon) return false;
   std::vector<double> v = obs.av_v_mps, p = obs.av_p_m;
   const VehicleLimits& lim = ctx.limits;
   for (int i = 1; i <= steps; ++i) {
     for (int av = 0; av < na; ++av) {  // (9)
       p[av] += ctx.dt_s * v[av];
-      v[av] += ctx.dt_s * acc[av * horizon + offset + i - 1];
+      v[av] += ctx.dt_s * accel_mps2[av * horizon + offset + i - 1];
       if (v[av] < lim.v_min_mps - tol || v[av] > lim.v_max_mps + tol) return false;
     }
     if (i < cfg.gap_from_step) continue;

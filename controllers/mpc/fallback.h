@@ -17,11 +17,11 @@
 
 namespace mixsim {
 
-// True when the accelerations acc[av * horizon + i], i = offset..horizon-1, applied
+// True when the accelerations accel_mps2[av * horizon + i], i = offset..horizon-1, applied
 // from the measured state keep v_min <= v <= v_max and the AV-AV gaps >= Delta
 // from step gap_from_step on (within `tol`).
 bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const Observation& obs,
-                       const std::vector<double>& acc, int horizon, int offset, double tol = 1e-6);
+                       const std::vector<double>& accel_mps2, int horizon, int offset, double tol = 1e-6);
 
 // The gap-keeping law, within the acceleration limits and the speed limits of the
 // next step.

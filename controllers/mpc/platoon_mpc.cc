@@ -148,7 +148,7 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   std::swap(iterate_, result_.iterate);
 
   const int n = cfg_.horizon_steps;
-  for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.acc_mps2[av * n];
+  for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.accel_mps2[av * n];
   diag->plan_steps = n;
   diag->plan_av_p_m = plan_.p_m;
   diag->plan_hv_p_m = plan_.hv_p_mean_m;
@@ -166,7 +166,7 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
   for (int av = 0; av < na; ++av) {
     double v = obs.av_v_mps[av];
     for (int i = 0; i < n; ++i) {
-      double& a = x[qp_.acc(av, i)];
+      double& a = x[qp_.accel_var(av, i)];
       a = std::clamp(a, lim.a_min_mps2, lim.a_max_mps2);
       if (v + T * a > lim.v_max_mps) a = std::max(lim.a_min_mps2, (lim.v_max_mps - v) / T);
       if (v + T * a < lim.v_min_mps) a = std::min(lim.a_max_mps2, (lim.v_min_mps - v) / T);
@@ -183,7 +183,7 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
     for (int av = 1; av < na; ++av) {
       const double gap = x[qp_.pos(av - 1, i)] - x[qp_.pos(av, i)];
       if (gap >= ctx_.delta_m) continue;
-      double& a = x[qp_.acc(av, i - 2)];
+      double& a = x[qp_.accel_var(av, i - 2)];
       const double v_before = i - 2 == 0 ? obs.av_v_mps[av] : x[qp_.vel(av, i - 2)];
       const double lowest = std::max(lim.a_min_mps2, (lim.v_min_mps - v_before) / T);
       const double a_new = std::min(a, std::max(lowest, a - (ctx_.delta_m - gap) / (T * T)));
@@ -207,19 +207,19 @@ void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) 
   // Ipopt may sit a hair outside a bound (bound_relax_factor); clamp, then
   // recompute the states so the plan satisfies (9) exactly.
   for (int av = 0; av < na; ++av) {
-    for (int i = 0; i < n; ++i) x[qp_.acc(av, i)] = std::clamp(x[qp_.acc(av, i)], lim.a_min_mps2, lim.a_max_mps2);
+    for (int i = 0; i < n; ++i) x[qp_.accel_var(av, i)] = std::clamp(x[qp_.accel_var(av, i)], lim.a_min_mps2, lim.a_max_mps2);
   }
   qp_.Rollout(obs, hv, &x);
 
   MpcPlan& p = plan_;
   p.num_avs = na;
   p.steps = n;
-  p.acc_mps2.resize(na * n);
+  p.accel_mps2.resize(na * n);
   p.v_mps.resize(na * n);
   p.p_m.resize(na * n);
   for (int av = 0; av < na; ++av) {
     for (int i = 0; i < n; ++i) {
-      p.acc_mps2[av * n + i] = x[qp_.acc(av, i)];
+      p.accel_mps2[av * n + i] = x[qp_.accel_var(av, i)];
       p.v_mps[av * n + i] = x[qp_.vel(av, i + 1)];
       p.p_m[av * n + i] = x[qp_.pos(av, i + 1)];
     }
@@ -246,8 +246,8 @@ void PlatoonMpc::ApplyFallback(const Observation& obs, Command* cmd, Diagnostics
   const int n = cfg_.horizon_steps;
   if (has_plan_) ++plan_age_;
   std::string note;
-  if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.acc_mps2, n, plan_age_)) {
-    for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.acc_mps2[av * n + plan_age_];
+  if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.accel_mps2, n, plan_age_)) {
+    for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.accel_mps2[av * n + plan_age_];
     note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps";
   } else {
     cmd->av_a_mps2 = GapKeepingCommand(ctx_, cfg_, obs);

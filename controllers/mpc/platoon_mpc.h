@@ -20,7 +20,7 @@ namespace mixsim {
 struct MpcPlan {
   int num_avs = 0;
   int steps = 0;
-  std::vector<double> acc_mps2;
+  std::vector<double> accel_mps2;
   std::vector<double> v_mps;
   std::vector<double> p_m;
   std::vector<double> hv_v_mps;     // v^H_i, i = 0..N-1 (i = 0 is the measurement)

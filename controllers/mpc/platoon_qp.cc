@@ -61,10 +61,10 @@ void PlatoonQp::Build() {
   };
   for (int av = 0; av < na_; ++av) {
     for (int i = 0; i < n_; ++i) {
-      h.emplace_back(acc(av, i), acc(av, i), 2 * cfg_.r_acc);
+      h.emplace_back(accel_var(av, i), accel_var(av, i), 2 * cfg_.r_acc);
       // acc_{n,-1} is the applied acceleration, a constant: its terms go to the gradient.
-      if (i == 0) h.emplace_back(acc(av, 0), acc(av, 0), 2 * cfg_.q_da);
-      else square_of_difference(acc(av, i), acc(av, i - 1), cfg_.q_da);
+      if (i == 0) h.emplace_back(accel_var(av, 0), accel_var(av, 0), 2 * cfg_.q_da);
+      else square_of_difference(accel_var(av, i), accel_var(av, i - 1), cfg_.q_da);
     }
     for (int i = 1; i <= n_; ++i) {
       if (av == 0) h.emplace_back(vel(0, i), vel(0, i), 2 * cfg_.q_ref);
@@ -81,7 +81,7 @@ void PlatoonQp::Build() {
     for (int i = 1; i <= n_; ++i) {
       const int rv = row_of(vel(av, i)), rp = row_of(pos(av, i));
       a.emplace_back(rv, vel(av, i), 1.0);  // (9a) v_i = v_{i-1} + T acc_{i-1}
-      a.emplace_back(rv, acc(av, i - 1), -T);
+      a.emplace_back(rv, accel_var(av, i - 1), -T);
       a.emplace_back(rp, pos(av, i), 1.0);  // (9b) p_i = p_{i-1} + T v_{i-1}
       if (i >= 2) {
         a.emplace_back(rv, vel(av, i - 1), -1.0);
@@ -127,7 +127,7 @@ void PlatoonQp::Build() {
   s_.jacobian.setFromTriplets(a.begin(), a.end());
 
   s_.var_bounded.assign(num_vars, 0);
-  for (int j = 0; j < vel(0, 1); ++j) s_.var_bounded[j] = 1;  // (17h) acc, s >= 0
+  for (int j = 0; j < vel(0, 1); ++j) s_.var_bounded[j] = 1;  // (17h) accelerations, s >= 0
   for (int av = 0; av < na_; ++av) {
     for (int i = 1; i <= n_; ++i) s_.var_bounded[vel(av, i)] = 1;  // (17h) speed
   }
@@ -138,7 +138,7 @@ void PlatoonQp::Build() {
   s_.con_next.resize(num_rows);
   for (int r = 0; r < num_rows; ++r) s_.con_next[r] = r;
   for (int av = 0; av < na_; ++av) {
-    for (int i = 0; i + 1 < n_; ++i) s_.var_next[acc(av, i)] = acc(av, i + 1);
+    for (int i = 0; i + 1 < n_; ++i) s_.var_next[accel_var(av, i)] = accel_var(av, i + 1);
     for (int i = 1; i < n_; ++i) {
       s_.var_next[vel(av, i)] = vel(av, i + 1);
       s_.var_next[pos(av, i)] = pos(av, i + 1);
@@ -175,14 +175,14 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
 
   for (int av = 0; av < na_; ++av) {
     const double a_prev = At(obs.av_a_mps2, av);
-    d->gradient[acc(av, 0)] += -2 * cfg_.q_da * a_prev;
+    d->gradient[accel_var(av, 0)] += -2 * cfg_.q_da * a_prev;
     d->gradient[vel(av, 1)] += -2 * cfg_.q_dv * obs.av_v_mps[av];
     if (av == 0) {
       for (int i = 1; i <= n_; ++i) d->gradient[vel(0, i)] += -2 * cfg_.q_ref * At(obs.v_ref_mps, i - 1);
     }
     for (int i = 0; i < n_; ++i) {  // (17h)
-      d->x_lower[acc(av, i)] = lim.a_min_mps2;
-      d->x_upper[acc(av, i)] = lim.a_max_mps2;
+      d->x_lower[accel_var(av, i)] = lim.a_min_mps2;
+      d->x_upper[accel_var(av, i)] = lim.a_max_mps2;
     }
     for (int i = 1; i <= n_; ++i) {
       d->x_lower[vel(av, i)] = lim.v_min_mps;
@@ -229,7 +229,7 @@ void PlatoonQp::Rollout(const Observation& obs, const HvCorrection& hv,
     double v = obs.av_v_mps[av], p = obs.av_p_m[av];
     for (int i = 1; i <= n_; ++i) {  // (9)
       p += T * v;
-      v += T * x[acc(av, i - 1)];
+      v += T * x[accel_var(av, i - 1)];
       x[vel(av, i)] = v;
       x[pos(av, i)] = p;
     }

@@ -47,7 +47,7 @@ class PlatoonQp {
   int gap_from() const { return gap_from_; }  // first step with gap rows; > N: none
   int num_gap_steps() const { return n_ - gap_from_ + 1 > 0 ? n_ - gap_from_ + 1 : 0; }
 
-  int acc(int av, int i) const { return av * n_ + i; }                   // i = 0..N-1
+  int accel_var(int av, int i) const { return av * n_ + i; }                   // i = 0..N-1
   int slack(int i) const { return na_ * n_ + (i - gap_from_); }         // i = gap_from..N
   int vel(int av, int i) const { return num_free_ + av * n_ + i - 1; }  // i = 1..N
   int pos(int av, int i) const { return vel(na_ - 1, n_) + 1 + av * n_ + i - 1; }

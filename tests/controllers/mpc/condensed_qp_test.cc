@@ -20,11 +20,11 @@ TEST(CondensedQp, ObjectiveEqualsFullObjectiveUpToAConstant) {
   qp.Update(obs, hv, &full);
   cq.Update(full, &cond);
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> acc(-4.0, 4.0);
+  std::uniform_real_distribution<double> accel_mps2(-4.0, 4.0);
   double offset = 0.0;
   for (int trial = 0; trial < 5; ++trial) {
     std::vector<double> x(qp.structure().num_vars, 0.0);
-    for (int j = 0; j < qp.num_free(); ++j) x[j] = acc(rng);
+    for (int j = 0; j < qp.num_free(); ++j) x[j] = accel_mps2(rng);
     qp.Rollout(obs, hv, &x);
     const std::vector<double> z(x.begin(), x.begin() + qp.num_free());
     // QpMerit with no violation weight is the objective.
@@ -52,7 +52,7 @@ TEST(CondensedQp, SameOptimumAsFullSpace) {
   const Solved a = StepOnce(&full, obs), b = StepOnce(&condensed, obs);
   ASSERT_TRUE(IsSuccess(a.diag.status)) << a.diag.message;
   ASSERT_TRUE(IsSuccess(b.diag.status)) << b.diag.message;
-  for (int k = 0; k < 30; ++k) EXPECT_NEAR(full.last_plan()->acc_mps2[k], condensed.last_plan()->acc_mps2[k], 1e-5);
+  for (int k = 0; k < 30; ++k) EXPECT_NEAR(full.last_plan()->accel_mps2[k], condensed.last_plan()->accel_mps2[k], 1e-5);
   EXPECT_NEAR(a.diag.slack_max_m, b.diag.slack_max_m, 1e-5);
   EXPECT_GT(a.diag.slack_max_m, 0.0);  // the HV starts inside Delta + its closing: the slack is used
 }

@@ -170,7 +170,7 @@ TEST_P(OptimumTest, MatchesUnconstrainedKktWhenNothingIsActive) {
   const Solved s = StepOnce(&mpc, obs);
   ASSERT_EQ(s.diag.status, SolveStatus::kOptimal) << s.diag.message;
   const MpcPlan& plan = *mpc.last_plan();
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(plan.acc_mps2[k], expected[k], 1e-5) << k;
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(plan.accel_mps2[k], expected[k], 1e-5) << k;
   EXPECT_NEAR(s.cmd.av_a_mps2[0], expected[0], 1e-5);
   EXPECT_NEAR(s.cmd.av_a_mps2[1], expected[3], 1e-5);
   EXPECT_EQ(s.diag.slack_max_m, 0.0);
@@ -192,7 +192,7 @@ TEST_P(OptimumTest, MatchesActiveSetSolutionWithAccelerationBoundActive) {
   PlatoonMpc mpc(ctx, cfg);
   const Solved s = StepOnce(&mpc, obs);
   ASSERT_EQ(s.diag.status, SolveStatus::kOptimal) << s.diag.message;
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mpc.last_plan()->acc_mps2[k], expected[k], 1e-5) << k;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(mpc.last_plan()->accel_mps2[k], expected[k], 1e-5) << k;
 }
 
 TEST_P(OptimumTest, MatchesActiveSetSolutionWithGapActive) {
@@ -216,7 +216,7 @@ TEST_P(OptimumTest, MatchesActiveSetSolutionWithGapActive) {
   PlatoonMpc mpc(ctx, cfg);
   const Solved s = StepOnce(&mpc, obs);
   ASSERT_EQ(s.diag.status, SolveStatus::kOptimal) << s.diag.message;
-  for (int k = 0; k < 6; ++k) EXPECT_NEAR(mpc.last_plan()->acc_mps2[k], expected[k], 1e-5) << k;
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(mpc.last_plan()->accel_mps2[k], expected[k], 1e-5) << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulations, OptimumTest,
@@ -332,10 +332,10 @@ TEST_P(RandomStatesTest, OptimalPlansSatisfyDynamicsBoundsAndGaps) {
     ASSERT_EQ(s.diag.plan_hv_p_m.size(), static_cast<size_t>(N));
     ASSERT_EQ(s.diag.plan_hv_std_m.size(), static_cast<size_t>(N));
     for (int n = 0; n < c.num_avs; ++n) {
-      EXPECT_EQ(s.cmd.av_a_mps2[n], plan.acc_mps2[n * N]);
+      EXPECT_EQ(s.cmd.av_a_mps2[n], plan.accel_mps2[n * N]);
       double v = obs.av_v_mps[n], p = obs.av_p_m[n];
       for (int i = 1; i <= N; ++i) {  // (9)
-        const double a = plan.acc_mps2[n * N + i - 1];
+        const double a = plan.accel_mps2[n * N + i - 1];
         p += T * v;
         v += T * a;
         EXPECT_NEAR(plan.v_mps[n * N + i - 1], v, 1e-9);
@@ -448,7 +448,7 @@ TEST(PlatoonMpcInfeasible, FailureAfterAPlanAppliesTheShiftedPlan) {
   PlatoonMpc mpc(ctx, Config(6));
   const Observation obs = Cruise(2, 6, 20.0, 12.0, 15.0, 22.0);
   ASSERT_EQ(StepOnce(&mpc, obs).diag.status, SolveStatus::kOptimal);
-  const std::vector<double> plan = mpc.last_plan()->acc_mps2;
+  const std::vector<double> plan = mpc.last_plan()->accel_mps2;
   // The plan was followed, but the next observation lacks reference samples:
   // reported, and the plan's second accelerations are applied.
   Observation next = obs;
@@ -502,7 +502,7 @@ TEST(PlatoonMpcWarmStart, SameSolutionFewerIterationsOnShiftedProblem) {
     ASSERT_EQ(w.diag.status, SolveStatus::kOptimal) << k << " " << w.diag.message;
     ASSERT_EQ(c.diag.status, SolveStatus::kOptimal) << k << " " << c.diag.message;
     for (int j = 0; j < 20; ++j) {
-      ASSERT_NEAR(warm.last_plan()->acc_mps2[j], cold.last_plan()->acc_mps2[j], 1e-5) << k << " " << j;
+      ASSERT_NEAR(warm.last_plan()->accel_mps2[j], cold.last_plan()->accel_mps2[j], 1e-5) << k << " " << j;
     }
     if (k > 0) {
       EXPECT_LE(w.diag.iterations, c.diag.iterations) << k;

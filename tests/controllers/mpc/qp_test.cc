@@ -14,8 +14,8 @@ TEST(QpShift, MovesEachSeriesOneStep) {
   it.z_lower = it.z_upper = it.x;
   it.lambda.assign(qp.structure().num_cons, 0.0);
   ShiftIterate(qp.structure(), &it);
-  EXPECT_EQ(it.x[qp.acc(1, 0)], qp.acc(1, 1));
-  EXPECT_EQ(it.x[qp.acc(1, 2)], qp.acc(1, 2));  // the last step is kept
+  EXPECT_EQ(it.x[qp.accel_var(1, 0)], qp.accel_var(1, 1));
+  EXPECT_EQ(it.x[qp.accel_var(1, 2)], qp.accel_var(1, 2));  // the last step is kept
   EXPECT_EQ(it.x[qp.pos(0, 1)], qp.pos(0, 2));
   EXPECT_EQ(it.x[qp.slack(2)], qp.slack(3));
   EXPECT_EQ(it.z_lower[qp.hv_pos(3)], qp.hv_pos(3));
