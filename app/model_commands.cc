@@ -8,7 +8,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "models/hv_model.h"
+#include "models/arx_gp/evaluation.h"
+#include "models/arx_gp/model_file.h"
+#include "models/arx_gp/training.h"
 #include "sim/output.h"
 
 namespace mixsim {

@@ -1,12 +1,21 @@
 # models/: human-driver models and learning. No simulator or controller types.
-add_library(mixsim_models STATIC arx.cc driver_model.cc)
+# One folder per driver type (arx/, arx_gp/), each an entry of the factory table in
+# driver_factory.cc; gp*, hitl_data are shared by the learned types.
+add_library(mixsim_models STATIC
+  driver_factory.cc
+  arx.cc arx/arx_driver.cc arx/driver_type.cc)
 target_include_directories(mixsim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mixsim_models PUBLIC mixsim_common Eigen3::Eigen)
 add_library(mixsim::models ALIAS mixsim_models)
 
 # Learned driver model: GP regression and its training (NLopt), the HITL data
-# protocol and the ARX+GP model file (yaml-cpp). Both libraries stay PRIVATE: no
-# public header of models/ includes them.
+# protocol, the ARX+GP model file (yaml-cpp) and its evaluation report (nlohmann-json).
+# These libraries stay PRIVATE: no public header of models/ includes them.
 find_package(NLopt CONFIG REQUIRED)
-target_sources(mixsim_models PRIVATE gp.cc gp_train.cc hitl_data.cc hv_model.cc)
-target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp)
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(mixsim_models PRIVATE
+  gp.cc gp_train.cc hitl_data.cc
+  arx_gp/arx_gp_model.cc arx_gp/model_file.cc arx_gp/arx_gp_driver.cc arx_gp/driver_type.cc
+  arx_gp/training.cc arx_gp/evaluation.cc)
+target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp
+  nlohmann_json::nlohmann_json)

@@ -1,6 +1,7 @@
 // The first-principles human-driver model: the ARX difference equation of eq. (2),
 //   v^H_k = -sum_i c_i v^H_{k-i} + sum_i b_i v^{N_a}_{k-i},   i = 1..4,
-// with the coefficients identified in Sec. IV-A of the paper.
+// with the coefficients identified in Sec. IV-A of the paper. Shared by the arx and
+// arx_gp driver types, the data protocol (hitl_data.h) and the MPC's prediction.
 #pragma once
 
 #include <array>

@@ -4,9 +4,6 @@
 
 namespace mixsim {
 
-KinematicPlant::KinematicPlant(const WorldSpec& world, std::unique_ptr<DriverModel> driver)
-    : world_(world), driver_(std::move(driver)) {}
-
 void KinematicPlant::Reset(SimState* s) {
   const int n = world_.NumAvs();
   s->step = 0;
@@ -23,16 +20,18 @@ void KinematicPlant::Reset(SimState* s) {
   s->hv_a_mps2 = 0.0;
   s->hv_v_hist_mps.fill(world_.hv.v0_mps);
   s->last_av_v_hist_mps.fill(world_.avs.back().v0_mps);
-  driver_->Reset(world_.hv.v0_mps, world_.avs.back().v0_mps);
+  s->telemetry.clear();
+  s->pair_contact.clear();
+  s->low_level = LowLevelState{};
 }
 
-void KinematicPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
+void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimState* s,
+                             Command* applied) {
   const double T = world_.dt_s;
   const VehicleLimits& lim = world_.limits;
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
-  // The HV reacts to the last AV's speed at t_k, before the AVs move.
-  const double hv_v_next = driver_->Step(s->av_v_mps[n - 1]);
+  const double hv_v_next = hv.v_end_mps;
   for (int i = 0; i < n; ++i) {
     double a = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
     double v_next = s->av_v_mps[i] + T * a;  // (9a)

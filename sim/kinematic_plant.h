@@ -1,24 +1,22 @@
 #pragma once
 
-#include <memory>
-
-#include "models/driver_model.h"
 #include "sim/plant.h"
 
 namespace mixsim {
 
-// AVs by eq. (9), the HV by its driver model and eq. (10b). Accelerations are
-// saturated to [a_min, a_max]; speeds never go below 0 (a braking car stops, it
-// does not reverse), and the acceleration that is logged is the one realised.
+// AVs by eq. (9), the HV by eq. (10b) at the speed its driver wants at t_{k+1}.
+// Accelerations are saturated to [a_min, a_max]; speeds never go below 0 (a braking
+// car stops, it does not reverse), and the acceleration that is logged is the one
+// realised. The plant has no state of its own beyond the vehicles.
 class KinematicPlant final : public Plant {
  public:
-  KinematicPlant(const WorldSpec& world, std::unique_ptr<DriverModel> driver);
+  explicit KinematicPlant(const WorldSpec& world) : world_(world) {}
   void Reset(SimState* state) override;
-  void Advance(const Command& cmd, SimState* state, Command* applied) override;
+  void Advance(const Command& cmd, const DesiredMotion& hv, SimState* state,
+               Command* applied) override;
 
  private:
   const WorldSpec& world_;
-  std::unique_ptr<DriverModel> driver_;
 };
 
 }  // namespace mixsim

@@ -21,26 +21,22 @@ LoadedController LoadController(const WorldSpec& world, const std::vector<std::s
   return lc;
 }
 
-std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world) {
-  if (!world.driver.learned) return std::make_unique<ArxDriver>(world.driver.arx);
-  GpDriverOptions o;
-  o.gp = world.driver.gp;
-  o.mode = world.driver.mode;
-  o.seed = world.seed;
-  return std::make_unique<GpDriver>(world.driver.learned, o);
+std::unique_ptr<const DriverModel> MakeDriver(const WorldSpec& world) {
+  return mixsim::MakeDriver(world.driver, world.seed);
+}
+
+std::unique_ptr<Plant> MakePlant(const WorldSpec& world) {
+  if (world.plant.type == "bullet") return std::make_unique<BulletPlant>(world);
+  return std::make_unique<KinematicPlant>(world);
 }
 
 RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,
                    const std::function<void(double)>& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   LoadedController lc = LoadController(world, plugin_dirs);
-  std::unique_ptr<Plant> plant;
-  if (world.plant.type == "bullet") {
-    plant = std::make_unique<BulletPlant>(world, MakeDriver(world));
-  } else {
-    plant = std::make_unique<KinematicPlant>(world, MakeDriver(world));
-  }
-  Simulation sim(world, lc.controller.get(), plant.get());
+  const std::unique_ptr<Plant> plant = MakePlant(world);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(world);
+  Simulation sim(world, lc.controller.get(), plant.get(), driver.get());
   MetricsCollector metrics;
   TrajectoryLogger log;
   RunToEnd(&sim, world, {&metrics, &log}, progress);

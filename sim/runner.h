@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "models/driver_model.h"
+#include "models/driver_factory.h"
 #include "sim/metrics.h"
+#include "sim/plant.h"
 #include "sim/plugin_loader.h"
 #include "sim/world_spec.h"
 
@@ -21,8 +22,11 @@ namespace mixsim {
 // parameter for a bad one).
 LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs);
 
-// The world's human-driver model (ARX, or the learned ARX+GP), seeded by the world.
-std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world);
+// The world's human-driver model (hv.driver through the factory table of models/),
+// seeded by the world.
+std::unique_ptr<const DriverModel> MakeDriver(const WorldSpec& world);
+// The world's plant (plant.type).
+std::unique_ptr<Plant> MakePlant(const WorldSpec& world);
 
 struct RunResult {
   RunMetrics metrics;

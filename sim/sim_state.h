@@ -1,4 +1,7 @@
-// Everything that changes during a run. The renderer and the logger only read it.
+// Everything that changes during a run: the vehicles, the driver's memory and the
+// physics plant's low-level controllers. Observers (the logger, the metrics) only read
+// it; the renderer reads the run files, never this. What is not here is owned by an
+// object that Simulation::Reset rebuilds: the Bullet bodies and drivetrains.
 #pragma once
 
 #include <cstdint>
@@ -6,6 +9,7 @@
 
 #include "controllers/api/controller.h"
 #include "models/arx.h"
+#include "models/driver_model.h"
 
 namespace mixsim {
 
@@ -22,6 +26,19 @@ struct VehicleTelemetry {
   int wheels_in_contact = 4;
 };
 
+// The PI state of one low-level acceleration controller (sim/bullet/accel_controller.h).
+struct AccelControllerState {
+  double v_prev_mps = 0.0;
+  double a_filtered_mps2 = 0.0;
+  double integral_mps = 0.0;  // integral of (target - measured acceleration)
+};
+
+// The physics plant's low level (empty on the kinematic plant).
+struct LowLevelState {
+  std::vector<AccelControllerState> accel;  // av1..avN, hv
+  double hv_a_lagged_mps2 = 0.0;            // the HV driver's pedal reaction lag
+};
+
 struct SimState {
   std::int64_t step = 0;
   double t_s = 0.0;
@@ -35,6 +52,8 @@ struct SimState {
   // Per consecutive pair (front to back): chassis bodies touching at t_k. Empty when
   // the plant has no bodies; then a collision is a gap below the front vehicle's length.
   std::vector<bool> pair_contact;
+  DriverState driver;   // the HV driver's memory and random stream
+  LowLevelState low_level;
 };
 
 // What one control step did: the command it applied from t_k and how it was found.

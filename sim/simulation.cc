@@ -4,13 +4,30 @@
 
 namespace mixsim {
 
-Simulation::Simulation(const WorldSpec& world, Controller* controller, Plant* plant)
-    : world_(world), controller_(controller), plant_(plant) {
+Simulation::Simulation(const WorldSpec& world, Controller* controller, Plant* plant,
+                       const DriverModel* driver)
+    : world_(world), controller_(controller), plant_(plant), driver_(driver) {
   preview_steps_ = std::max(1, controller_->PreviewSteps());
   Reset();
 }
 
-void Simulation::Reset() { plant_->Reset(&state_); }
+void Simulation::Reset() {
+  plant_->Reset(&state_);
+  driver_->Reset(Perceive(), &state_.driver);
+  controller_->Reset();
+}
+
+DriverInput Simulation::Perceive() const {
+  const int last = world_.NumAvs() - 1;
+  DriverInput in;
+  in.v_mps = state_.hv_v_mps;
+  in.front_v_mps = state_.av_v_mps[last];
+  in.front_a_mps2 = state_.av_a_mps2[last];
+  // Bumper to bumper, as sim/metrics.cc judges gaps: the last AV's rear minus the HV's front.
+  in.gap_m = state_.av_p_m[last] - world_.avs[last].length_m - state_.hv_p_m;
+  in.dt_s = world_.dt_s;
+  return in;
+}
 
 void Simulation::Observe() {
   obs_.step = state_.step;
@@ -46,7 +63,9 @@ const StepRecord& Simulation::Step() {
                            std::to_string(cmd_.av_a_mps2.size()) + " accelerations for " +
                            std::to_string(world_.NumAvs()) + " AVs");
   }
-  plant_->Advance(cmd_, &state_, &record_.command);
+  // The driver reacts to what it sees at t_k, before anything moves.
+  const DesiredMotion hv = driver_->Step(Perceive(), &state_.driver);
+  plant_->Advance(cmd_, hv, &state_, &record_.command);
   record_.hv_a_mps2 = state_.hv_a_mps2;
   return record_;
 }

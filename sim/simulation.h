@@ -1,4 +1,6 @@
-// The closed loop: observe, control, advance, for every control step of a world.
+// The closed loop: observe, control, drive, advance, for every control step of a world.
+// Each step the controller commands the AVs and the HV's driver (models/driver_model.h)
+// says what it wants, from what it sees at t_k; the plant delivers both.
 #pragma once
 
 #include <functional>
@@ -23,8 +25,12 @@ class RunObserver {
 
 class Simulation {
  public:
-  Simulation(const WorldSpec& world, Controller* controller, Plant* plant);
+  // None of the pointers is owned; all must outlive the simulation.
+  Simulation(const WorldSpec& world, Controller* controller, Plant* plant,
+             const DriverModel* driver);
 
+  // Restores t = 0 exactly: the plant (vehicles and its low level), the driver's state
+  // and the controller (Controller::Reset), so a rerun gives the same bytes.
   void Reset();
   bool Done() const { return state_.step >= world_.Steps(); }
   // One control step; returns what was done.
@@ -33,10 +39,13 @@ class Simulation {
 
  private:
   void Observe();
+  // What the HV's driver sees at t_k: its speed, the last AV and the gap to it.
+  DriverInput Perceive() const;
 
   const WorldSpec& world_;
   Controller* controller_;
   Plant* plant_;
+  const DriverModel* driver_;
   SimState state_;
   Observation obs_;
   Command cmd_;

@@ -22,7 +22,8 @@ std::string Num(double v) {
   return os.str();
 }
 
-// Reading context: the source and the document, so nested maps can be fetched.
+// Reading context: where the document came from (file, base directory, --set keys),
+// handed to every MapToParams call for positions and relative paths.
 struct Ctx {
   YamlSource src;
 };
@@ -112,26 +113,8 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
   w->hv = ReadVehicle(r, VehicleSpec{0.0, 0.0, 4.8});
   if (r.Has("driver")) {
     r.Use("driver");
-    const std::string dpath = path + ".driver";
-    const Params dp = MapToParams(node["driver"], dpath, ctx.src);
-    ParamReader dr(dp);
-    w->driver.model = dr.String("model", "arx");
-    if (w->driver.model == "arx") {
-      const ArxCoefficients paper = ArxCoefficients::Paper();
-      const auto c = dr.Doubles("arx_c", {paper.c.begin(), paper.c.end()}, 4);
-      const auto b = dr.Doubles("arx_b", {paper.b.begin(), paper.b.end()}, 4);
-      std::copy(c.begin(), c.end(), w->driver.arx.c.begin());
-      std::copy(b.begin(), b.end(), w->driver.arx.b.begin());
-    } else {
-      // A learned model: its file holds its own ARX coefficients.
-      const std::string path = dr.Path("model", "");
-      w->driver.model = path;
-      w->driver.learned = std::make_shared<const HvModel>(ReadHvModel(path));
-      w->driver.arx = w->driver.learned->arx();
-      w->driver.gp = *ParseGpKind(dr.Choice("gp", "exact", {"exact", "fitc", "none"}));
-      w->driver.mode = *ParseGpDriverMode(dr.Choice("mode", "mean", {"mean", "sample"}));
-    }
-    dr.Finish();
+    // The driver type and its keys belong to models/ (its factory table).
+    w->driver = ReadDriverSpec(MapToParams(node["driver"], path + ".driver", ctx.src));
   }
   r.Finish();
   const VehicleSpec& last = w->avs.back();

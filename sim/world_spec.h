@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "controllers/api/controller.h"
-#include "models/arx.h"
-#include "models/hv_model.h"
+#include "models/driver_factory.h"
 #include "sim/bullet/vehicle_params.h"
 #include "sim/reference.h"
 #include "sim/track.h"
@@ -23,16 +22,6 @@ struct VehicleSpec {
   double p0_m = 0.0;      // initial position of the reference point (front bumper)
   double v0_mps = 0.0;    // initial speed
   double length_m = 4.9;  // bumper to bumper; a gap below the front vehicle's length is a collision
-};
-
-struct DriverSpec {
-  // "arx": eq. (2) with the coefficients below; otherwise the path of a learned
-  // ARX+GP model file (mixsim train), driven by eq. (10a).
-  std::string model = "arx";
-  ArxCoefficients arx = ArxCoefficients::Paper();
-  std::shared_ptr<const HvModel> learned;  // loaded once, shared read-only
-  GpKind gp = GpKind::kExact;
-  GpDriverMode mode = GpDriverMode::kMean;
 };
 
 struct ReferenceSpec {
@@ -104,7 +93,7 @@ struct WorldSpec {
   VehicleLimits limits;
   std::vector<VehicleSpec> avs;  // leader first
   VehicleSpec hv;
-  DriverSpec driver;
+  DriverSpec driver = DefaultDriverSpec();  // hv.driver: a type of models/driver_factory.h
 
   ReferenceSpec reference;
   ControllerSpec controller;

@@ -21,7 +21,7 @@ hv:
   # The learned driver with the FITC GP's mean: on stop-and-go below 10 m/s the exact GP's mean
   # lags the platoon by ~170 m (little training data there) and the ARX alone overshoots every
   # start, so the platoon runs off the track; FITC also has the better rollout RMSE (docs/hv_model.md).
-  driver: {model: ../models/hv_hitl.yaml, gp: fitc, mode: mean}
+  driver: {type: arx_gp, model: ../models/hv_hitl.yaml, gp: fitc, mode: mean}
 
 # Stop-and-go: three stops and two crawls (~800 m at the reference; the MPCs run ~70 m further,
 # pushed ahead by the human behind).

@@ -17,8 +17,8 @@ hv:
   p0_m: -24
   v0_mps: 0
   # The learned ARX+GP driver (eq. 10a) with the exact GP's mean, as the paper's simulations drove
-  # the HV; `{model: arx}` is eq. (2) alone. See docs/hv_model.md for how well each matches humans.
-  driver: {model: ../models/hv_hitl.yaml, gp: exact, mode: mean}
+  # the HV; `{type: arx}` is eq. (2) alone. See docs/hv_model.md for how well each matches humans.
+  driver: {type: arx_gp, model: ../models/hv_hitl.yaml, gp: exact, mode: mean}
 
 reference:
   type: wltp

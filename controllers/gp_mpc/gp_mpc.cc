@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "controllers/gp_mpc/normal_quantile.h"
+#include "models/arx_gp/model_file.h"
 
 namespace mixsim {
 

@@ -10,7 +10,7 @@
 
 #include "controllers/api/controller.h"
 #include "controllers/mpc/platoon_mpc.h"
-#include "models/hv_model.h"
+#include "models/arx_gp/arx_gp_model.h"
 
 namespace mixsim {
 

@@ -8,8 +8,7 @@ namespace {
 constexpr double kHvSpeedGain = 1.0;  // 1/s: the driver closes a speed error in ~1 s
 }  // namespace
 
-BulletPlant::BulletPlant(const WorldSpec& world, std::unique_ptr<DriverModel> driver)
-    : world_(world), driver_(std::move(driver)) {
+BulletPlant::BulletPlant(const WorldSpec& world) : world_(world) {
   substeps_ = static_cast<int>(std::llround(world.dt_s / world.plant.physics_dt_s));
 }
 
@@ -43,6 +42,7 @@ void BulletPlant::Reset(SimState* s) {
   const PlantSpec& ps = world_.plant;
   physics_ = std::make_unique<PhysicsWorld>(ps.road, ps.physics_dt_s);
   control_.clear();
+  s->low_level = LowLevelState{};
   for (int i = 0; i <= n; ++i) {
     const bool hv = i == n;
     VehicleParams p = hv ? ps.hv : ps.av;
@@ -51,7 +51,7 @@ void BulletPlant::Reset(SimState* s) {
     p.length_m = spec.length_m;
     physics_->AddVehicle(p, spec.p0_m, spec.v0_mps);
     control_.emplace_back(p, ps.kp_accel, ps.ki_accel);
-    control_.back().Reset(spec.v0_mps);
+    s->low_level.accel.push_back(AccelController::Start(spec.v0_mps));
   }
   s->step = 0;
   s->t_s = 0.0;
@@ -63,26 +63,22 @@ void BulletPlant::Reset(SimState* s) {
   Observe(s);
   s->hv_v_hist_mps.fill(world_.hv.v0_mps);
   s->last_av_v_hist_mps.fill(world_.avs.back().v0_mps);
-  driver_->Reset(world_.hv.v0_mps, world_.avs.back().v0_mps);
-  hv_a_lagged_ = 0.0;
-  hv_v_desired_prev_ = world_.hv.v0_mps;
 }
 
-void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
+void BulletPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimState* s,
+                          Command* applied) {
   const double T = world_.dt_s;
   const VehicleLimits& lim = world_.limits;
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
-  // The driver model's ARX runs on its own past speeds (its GP sees the Jeep's real
-  // speed), so its desired speed can leave the Jeep's real one behind (the learned
-  // driver asks for > 4 m/s^2 at launch, the Jeep gives ~2.3 above 15 m/s). Following it as a speed trajectory, the driver's own
-  // acceleration plus a gentle pull towards it, keeps the lagged pedal loop damped;
-  // a dead-beat (v_desired - v) / T would give a loop gain of T^-1 * lag = 2.5 and ring.
-  driver_->PerceiveOwnSpeed(s->hv_v_mps);
-  const double hv_v_desired = driver_->Step(s->av_v_mps[n - 1]);
-  const double hv_a_desired = (hv_v_desired - hv_v_desired_prev_) / T;
-  const double hv_v_desired_start = hv_v_desired_prev_;
-  hv_v_desired_prev_ = hv_v_desired;
+  // The desired speed can leave the Jeep's real one behind (the learned driver asks for
+  // > 4 m/s^2 at launch, the Jeep gives ~2.3 above 15 m/s). Following it as a speed
+  // ramp, the driver's own acceleration plus a gentle pull towards it, keeps the lagged
+  // pedal loop damped; a dead-beat (v_desired - v) / T would give a loop gain of
+  // T^-1 * lag = 2.5 and ring.
+  const double hv_a_desired = hv.a_mps2;
+  const double hv_v_desired_start = hv.v_start_mps;
+  double& hv_a_lagged = s->low_level.hv_a_lagged_mps2;
   std::vector<double> target(n + 1);
   for (int i = 0; i < n; ++i) {
     target[i] = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
@@ -95,11 +91,11 @@ void BulletPlant::Advance(const Command& cmd, SimState* s, Command* applied) {
   for (int k = 0; k < substeps_; ++k) {
     const double v_desired_now = hv_v_desired_start + hv_a_desired * dt * (k + 1);
     const double hv_a_wanted = hv_a_desired + kHvSpeedGain * (v_desired_now - physics_->Speed(n));
-    hv_a_lagged_ += (hv_a_wanted - hv_a_lagged_) * lag;
-    target[n] = hv_a_lagged_;
+    hv_a_lagged += (hv_a_wanted - hv_a_lagged) * lag;
+    target[n] = hv_a_lagged;
     for (int i = 0; i <= n; ++i) {
       const Pedals pd = control_[i].Step(target[i], physics_->Speed(i), physics_->GradeRad(i), dt,
-                                         physics_->drivetrain(i));
+                                         physics_->drivetrain(i), &s->low_level.accel[i]);
       physics_->SetPedals(i, pd.throttle, pd.brake);
     }
     physics_->Step();

@@ -1,4 +1,4 @@
-#include "models/hv_model.h"
+#include "models/arx_gp/model_file.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,103 +13,13 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace mixsim {
-
-std::optional<GpKind> ParseGpKind(std::string_view name) {
-  if (name == "exact") return GpKind::kExact;
-  if (name == "fitc") return GpKind::kFitc;
-  if (name == "none") return GpKind::kNone;
-  return std::nullopt;
-}
-
-const char* GpKindName(GpKind kind) {
-  switch (kind) {
-    case GpKind::kExact:
-      return "exact";
-    case GpKind::kFitc:
-      return "fitc";
-    case GpKind::kNone:
-      return "none";
-  }
-  return "?";
-}
-
-// ---------------------------------------------------------------- HvModel
-
-HvModel::HvModel(const ArxCoefficients& arx, const GpHyperparameters& hyp, Eigen::MatrixXd inputs,
-                 Eigen::VectorXd targets, Eigen::MatrixXd inducing, HvModelProvenance provenance,
-                 const FitcOptions& fitc_options)
-    : arx_(arx),
-      hyp_(hyp),
-      inputs_(std::move(inputs)),
-      targets_(std::move(targets)),
-      inducing_(std::move(inducing)),
-      provenance_(std::move(provenance)),
-      fitc_options_(fitc_options) {
-  if (hyp_.dim() != 2 || inputs_.cols() != 2 || inducing_.cols() != 2) {
-    throw std::invalid_argument(
-        "hv_model: the GP input is (v^H_{k-1}, v^{N_a}_{k-1}): expected 2 length scales and "
-        "2-column inputs and inducing inputs");
-  }
-  exact_ = ExactGp(hyp_, inputs_, targets_);
-  fitc_ = FitcGp(hyp_, inputs_, targets_, inducing_, fitc_options_);
-}
-
-GpWorkspace HvModel::MakeWorkspace(GpKind kind) const {
-  switch (kind) {
-    case GpKind::kExact:
-      return exact_.MakeWorkspace();
-    case GpKind::kFitc:
-      return fitc_.MakeWorkspace();
-    case GpKind::kNone:
-      break;
-  }
-  return {};
-}
-
-GpPrediction HvModel::Correction(GpKind kind, double hv_v_mps, double last_av_v_mps,
-                                 GpWorkspace* ws) const {
-  const double a[2] = {hv_v_mps, last_av_v_mps};  // a = (v^H, v^{N_a}), eq. (4)
-  GpWorkspace local;
-  if (ws == nullptr) ws = &local;  // allocates; pass a workspace in hot loops
-  switch (kind) {
-    case GpKind::kExact:
-      return exact_.Predict(a, ws);
-    case GpKind::kFitc:
-      return fitc_.Predict(a, ws);
-    case GpKind::kNone:
-      break;
-  }
-  return {};
-}
-
-double HvModel::CorrectionMean(GpKind kind, double hv_v_mps, double last_av_v_mps,
-                               GpWorkspace* ws) const {
-  const double a[2] = {hv_v_mps, last_av_v_mps};
-  GpWorkspace local;
-  if (ws == nullptr) ws = &local;
-  switch (kind) {
-    case GpKind::kExact:
-      return exact_.PredictMean(a, ws);
-    case GpKind::kFitc:
-      return fitc_.PredictMean(a, ws);
-    case GpKind::kNone:
-      break;
-  }
-  return 0.0;
-}
 
 // ---------------------------------------------------------------- writing
 
 namespace {
-
-// Shortest text that reads back as the same double (std::to_chars without a format).
-std::string Num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
@@ -125,7 +35,7 @@ std::string Flow(const Vec& v) {
   std::string out = "[";
   for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(v.size()); ++i) {
     if (i > 0) out += ", ";
-    out += Num(v[i]);
+    out += FormatShortest(v[i]);
   }
   return out + "]";
 }
@@ -139,7 +49,7 @@ std::string HvModelToYaml(const HvModel& model) {
   o << "# mixsim human-driver model: the ARX of eq. (2) plus a GP correction of its residual\n"
        "# (eq. 3b). GP input (v^H_{k-1}, v^{N_a}_{k-1}) in m/s, target r_k = v^H_k - ARX_k in "
        "m/s.\n"
-       "# Written by models/hv_model.cc; FITC's w and B are recomputed from these at load.\n";
+       "# Written by models/arx_gp/model_file.cc; FITC's w and B are recomputed from these at load.\n";
   o << "format: " << kHvModelFormat << "\n";
   o << "version: " << kHvModelVersion << "\n";
   o << "provenance:\n";
@@ -149,8 +59,8 @@ std::string HvModelToYaml(const HvModel& model) {
   o << "  offset: " << p.offset << "\n";
   o << "  restarts: " << p.restarts << "\n";
   o << "  inducing_points: " << p.inducing_points << "\n";
-  o << "  exact_log_marginal_likelihood: " << Num(p.exact_log_marginal_likelihood) << "\n";
-  o << "  fitc_log_marginal_likelihood: " << Num(p.fitc_log_marginal_likelihood) << "\n";
+  o << "  exact_log_marginal_likelihood: " << FormatShortest(p.exact_log_marginal_likelihood) << "\n";
+  o << "  fitc_log_marginal_likelihood: " << FormatShortest(p.fitc_log_marginal_likelihood) << "\n";
   o << "  runs:" << (p.runs.empty() ? " []" : "") << "\n";
   for (const HvModelRun& r : p.runs) {
     o << "    - {file: " << Quoted(r.file) << ", rows_in_file: " << r.rows_in_file
@@ -162,10 +72,10 @@ std::string HvModelToYaml(const HvModel& model) {
   o << "  b: " << Flow(model.arx().b) << "\n";
   o << "kernel:\n";
   o << "  length_scale_mps: " << Flow(h.length_scale) << "\n";
-  o << "  signal_std_mps: " << Num(h.signal_std) << "\n";
-  o << "  noise_std_mps: " << Num(h.noise_std) << "\n";
+  o << "  signal_std_mps: " << FormatShortest(h.signal_std) << "\n";
+  o << "  noise_std_mps: " << FormatShortest(h.noise_std) << "\n";
   o << "fitc:\n";
-  o << "  jitter_rel: " << Num(model.fitc_options().jitter_rel) << "\n";
+  o << "  jitter_rel: " << FormatShortest(model.fitc_options().jitter_rel) << "\n";
   o << "  inducing_inputs:\n";
   const Eigen::MatrixXd& z = model.inducing_inputs();
   for (Eigen::Index j = 0; j < z.rows(); ++j)
@@ -177,7 +87,7 @@ std::string HvModelToYaml(const HvModel& model) {
     o << "    - " << Flow(Eigen::VectorXd(x.row(i).transpose())) << "\n";
   o << "  targets:\n";
   for (Eigen::Index i = 0; i < model.training_targets().size(); ++i) {
-    o << "    - " << Num(model.training_targets()[i]) << "\n";
+    o << "    - " << FormatShortest(model.training_targets()[i]) << "\n";
   }
   return o.str();
 }
@@ -450,148 +360,4 @@ HvModel ReadHvModel(const std::string& path) {
   text << in.rdbuf();
   return HvModelFromYaml(text.str(), path);
 }
-
-// ---------------------------------------------------------------- GpDriver
-
-std::optional<GpDriverMode> ParseGpDriverMode(std::string_view name) {
-  if (name == "mean") return GpDriverMode::kMean;
-  if (name == "sample") return GpDriverMode::kSample;
-  return std::nullopt;
-}
-
-GpDriver::GpDriver(std::shared_ptr<const HvModel> model, const GpDriverOptions& options)
-    : model_(std::move(model)), options_(options), rng_(options.seed) {
-  if (!model_) throw std::invalid_argument("GpDriver: no model");
-  ws_ = model_->MakeWorkspace(options_.gp);
-}
-
-void GpDriver::Reset(double hv_v0_mps, double last_av_v0_mps) {
-  y_.fill(hv_v0_mps);
-  u_.fill(last_av_v0_mps);
-  v_corrected_ = hv_v0_mps;
-  rng_.seed(options_.seed);
-  last_ = {};
-}
-
-double GpDriver::Step(double last_av_v_mps) {
-  // (10a): the GP sees (v~^H_k, v^{N_a}_k) while the ARX advances v^H_{k+1}.
-  const double hv_k = v_corrected_;
-  PushHistory(&u_, last_av_v_mps);
-  const double v_arx = ArxPredict(model_->arx(), y_, u_);
-  PushHistory(&y_, v_arx);
-  double g = 0.0;
-  if (options_.gp != GpKind::kNone) {
-    if (options_.mode == GpDriverMode::kMean && options_.gp == GpKind::kExact) {
-      last_ = {model_->CorrectionMean(options_.gp, hv_k, last_av_v_mps, &ws_), 0.0};
-      g = last_.mean;
-    } else {
-      last_ = model_->Correction(options_.gp, hv_k, last_av_v_mps, &ws_);
-      g = last_.mean;
-      if (options_.mode == GpDriverMode::kSample) {
-        const double var =
-            last_.latent_var + (options_.sample_includes_noise ? model_->exact().noise_var() : 0.0);
-        g += std::sqrt(var) * StandardNormal(&rng_);
-      }
-    }
-  }
-  v_corrected_ = std::max(0.0, v_arx + g);
-  return v_corrected_;
-}
-
-// ---------------------------------------------------------------- pipelines
-
-HvModel TrainHvModel(const std::vector<HitlRun>& runs, const HvTrainOptions& options,
-                     HvTrainReport* report) {
-  if (runs.empty()) throw std::invalid_argument("TrainHvModel: no runs");
-  HvTrainReport local;
-  HvTrainReport& rep = report != nullptr ? *report : local;
-  HvModelProvenance prov;
-  std::vector<ResidualSet> sets;
-  for (const HitlRun& run : runs) {
-    sets.push_back(BuildResiduals(options.arx, run, options.residuals));
-    prov.runs.push_back({run.name, run.rows_in_file, static_cast<int>(run.rows.size()),
-                         static_cast<int>(sets.back().targets.size()), run.cut});
-  }
-  const ResidualSet all = ConcatResiduals(sets);
-  rep.log.push_back("training set: " + std::to_string(all.targets.size()) +
-                    " residual pairs from " + std::to_string(runs.size()) + " runs (every " +
-                    std::to_string(options.residuals.subsample) +
-                    "th pair from k = " + std::to_string(options.residuals.first_sample) + ")");
-
-  ExactTrainOptions exact = options.exact;
-  exact.seed = options.seed;
-  rep.exact = TrainExactGp(all.inputs, all.targets, exact);
-  const GpHyperparameters& h = rep.exact.hyp;
-  rep.log.push_back("exact GP: l = (" + Num(h.length_scale[0]) + ", " + Num(h.length_scale[1]) +
-                    ") m/s, sigma_f = " + Num(h.signal_std) +
-                    " m/s, sigma_n = " + Num(h.noise_std) + " m/s, log likelihood " +
-                    Num(rep.exact.log_marginal_likelihood) + " (" +
-                    std::to_string(rep.exact.restarts.size()) + " restarts, " +
-                    std::to_string(rep.exact.evaluations) + " evaluations)");
-
-  FitcTrainOptions fitc = options.fitc;
-  fitc.seed = options.seed;
-  rep.fitc = TrainFitcInducing(all.inputs, all.targets, h, fitc);
-  rep.log.push_back("FITC: " + std::to_string(fitc.inducing_points) +
-                    " inducing inputs, log likelihood " +
-                    Num(rep.fitc.log_marginal_likelihood_initial) + " (k-means) -> " +
-                    Num(rep.fitc.log_marginal_likelihood) + " (" + rep.fitc.status + ", " +
-                    std::to_string(rep.fitc.evaluations) + " evaluations)");
-
-  prov.seed = options.seed;
-  prov.first_sample = options.residuals.first_sample;
-  prov.subsample = options.residuals.subsample;
-  prov.offset = options.residuals.offset;
-  prov.restarts = exact.restarts;
-  prov.inducing_points = fitc.inducing_points;
-  prov.exact_log_marginal_likelihood = rep.exact.log_marginal_likelihood;
-  prov.fitc_log_marginal_likelihood = rep.fitc.log_marginal_likelihood;
-  return HvModel(options.arx, h, all.inputs, all.targets, rep.fitc.inducing, std::move(prov),
-                 fitc.fitc);
-}
-
-HvEvaluation EvaluateHvModel(const HvModel& model, const HitlRun& run, GpKind kind,
-                             int first_sample) {
-  const std::vector<double> u = run.LastAvSpeed(), y = run.HvSpeed();
-  const std::size_t n = u.size();
-  HvEvaluation e;
-  e.arx_mps = ArxOpenLoop(model.arx(), u);
-  e.measured_mps = y;
-  e.t_s.resize(n);
-  e.corrected_mps.resize(n);
-  e.latent_std_mps.assign(n, 0.0);
-  e.driver_mps.resize(n);
-  GpWorkspace ws = model.MakeWorkspace(kind);
-  for (std::size_t k = 0; k < n; ++k) {
-    e.t_s[k] = run.rows[k].t_s;
-    e.corrected_mps[k] = e.arx_mps[k];
-    if (k >= 1) {  // (3b) with the measured a_{k-1}, as in training
-      const GpPrediction p = model.Correction(kind, y[k - 1], u[k - 1], &ws);
-      e.corrected_mps[k] += p.mean;
-      e.latent_std_mps[k] = std::sqrt(p.latent_var);
-    }
-  }
-  // Non-owning: the driver lives only inside this call.
-  GpDriver driver(std::shared_ptr<const HvModel>(std::shared_ptr<const HvModel>(), &model),
-                  GpDriverOptions{kind, GpDriverMode::kMean, 1, false});
-  if (n > 0) {
-    driver.Reset(y[0], u[0]);
-    e.driver_mps[0] = y[0];
-    for (std::size_t k = 0; k + 1 < n; ++k) e.driver_mps[k + 1] = driver.Step(u[k]);
-  }
-  double s_arx = 0.0, s_cor = 0.0, s_drv = 0.0;
-  for (std::size_t k = static_cast<std::size_t>(std::max(0, first_sample)); k < n; ++k) {
-    s_arx += std::pow(e.arx_mps[k] - y[k], 2);  // (8)
-    s_cor += std::pow(e.corrected_mps[k] - y[k], 2);
-    s_drv += std::pow(e.driver_mps[k] - y[k], 2);
-    ++e.samples;
-  }
-  if (e.samples > 0) {
-    e.rmse_arx_mps = std::sqrt(s_arx / e.samples);
-    e.rmse_corrected_mps = std::sqrt(s_cor / e.samples);
-    e.rmse_driver_mps = std::sqrt(s_drv / e.samples);
-  }
-  return e;
-}
-
 }  // namespace mixsim
