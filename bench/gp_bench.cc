@@ -16,7 +16,7 @@
 #include "models/gp.h"
 #include "models/gp_train.h"
 #include "models/hitl_data.h"
-#include "models/hv_model.h"
+#include "models/arx_gp/model_file.h"
 
 namespace {
 

@@ -88,8 +88,9 @@ int Main(int argc, char** argv) {
   LoadedController gp = LoadController(gw, dirs);
   LoadedController nom = LoadController(nw, dirs);
   Shadowed both(gp.controller.get(), nom.controller.get());
-  KinematicPlant plant(gw, MakeDriver(gw));
-  Simulation sim(gw, &both, &plant);
+  KinematicPlant plant(gw);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(gw);
+  Simulation sim(gw, &both, &plant, driver.get());
   MetricsCollector metrics;
   RunToEnd(&sim, gw, {&metrics});
   const double steps = static_cast<double>(both.main_s.size());

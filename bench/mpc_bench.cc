@@ -27,7 +27,7 @@
 #include "controllers/api/controller.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/nominal.h"
-#include "models/driver_model.h"
+#include "models/arx/arx_driver.h"
 
 namespace {
 
@@ -88,8 +88,10 @@ Result Run(const Case& c, const KeyValues& extra, bool trace) {
   std::vector<double> p(na), v(na, 0.0), a(na, 0.0);
   for (int n = 0; n < na; ++n) p[n] = -12.0 * n;
   double hp = p[na - 1] - 12.0, hv = 0.0;
-  ArxDriver driver(ArxCoefficients::Paper());
-  driver.Reset(0.0, 0.0);
+  const ArxDriver driver(ArxCoefficients::Paper());
+  DriverState driver_state;
+  DriverInput driver_in;  // at rest; the ARX reads only the last AV's speed
+  driver.Reset(driver_in, &driver_state);
   History4 hv_hist{}, last_hist{};  // v_k .. v_{k-3}, at rest before t = 0
 
   const int steps = static_cast<int>(std::lround(130.0 / T));
@@ -139,7 +141,8 @@ Result Run(const Case& c, const KeyValues& extra, bool trace) {
     }
 
     // Plant: (9) for the AVs; (2) and (10b) for the HV.
-    const double hv_next = driver.Step(v[na - 1]);
+    driver_in.front_v_mps = v[na - 1];
+    const double hv_next = driver.Step(driver_in, &driver_state).v_end_mps;
     hp += T * hv;
     hv = hv_next;
     for (int n = 0; n < na; ++n) {

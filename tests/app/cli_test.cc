@@ -162,7 +162,7 @@ TEST_F(Cli, TrainEvaluateAndDriveWithTheModel) {
   // Sampled mode: the same seed gives the same bytes, another seed other bytes.
   std::string text = kAccWorld;
   text.replace(text.find("hv: {p0_m: -30, v0_mps: 10}"), 27,
-               "hv: {p0_m: -30, v0_mps: 10, driver: {model: m.yaml, gp: fitc, mode: sample}}");
+               "hv: {p0_m: -30, v0_mps: 10, driver: {type: arx_gp, model: m.yaml, gp: fitc, mode: sample}}");
   const std::string w = World("w.yaml", text);
   auto traj = [&](const std::string& seed, const std::string& out) {
     EXPECT_EQ(Mixsim("run " + w + " --quiet --set seed=" + seed + " --out " + (dir_ / out).string()).code, 0);
@@ -177,7 +177,7 @@ TEST_F(Cli, BadModelFileIsABadInputError) {
   const std::string model = World("bad_model.yaml", "format: mixsim-hv-model\nversion: 9\n");
   std::string text = kAccWorld;
   text.replace(text.find("hv: {p0_m: -30, v0_mps: 10}"), 27,
-               "hv: {p0_m: -30, v0_mps: 10, driver: {model: bad_model.yaml}}");
+               "hv: {p0_m: -30, v0_mps: 10, driver: {type: arx_gp, model: bad_model.yaml}}");
   const Result r = Mixsim("validate " + World("w.yaml", text));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("bad_model.yaml:2:10: version: expected 1, got 9"), std::string::npos) << r.out;

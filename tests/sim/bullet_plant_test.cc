@@ -68,13 +68,14 @@ double SteadyThrottle(double grade_percent) {
   road.grade_percent = grade_percent;
   PhysicsWorld w(road, 1e-3);
   w.AddVehicle(p, 0.0, 15.0);
-  AccelController c(p, 0.5, 2.0);
-  c.Reset(15.0);
+  const AccelController c(p, 0.5, 2.0);
+  AccelControllerState cs = AccelController::Start(15.0);
   double sum = 0.0;
   int n = 0;
   for (int k = 0; k < 20000; ++k) {
     // Target: hold 15 m/s (a P loop on speed above the acceleration controller).
-    const Pedals pd = c.Step(0.5 * (15.0 - w.Speed(0)), w.Speed(0), w.GradeRad(0), 1e-3, w.drivetrain(0));
+    const Pedals pd = c.Step(0.5 * (15.0 - w.Speed(0)), w.Speed(0), w.GradeRad(0), 1e-3, w.drivetrain(0),
+                               &cs);
     w.SetPedals(0, pd.throttle, pd.brake);
     w.Step();
     if (k >= 15000) {
@@ -132,7 +133,7 @@ TEST(BulletPlant, RunsAreByteIdentical) {
 // MPC's closed loop with the human decides the run on either plant). The shipped
 // a_max = 4 m/s^2 is more than the MKZ gives above ~20 m/s, which costs ~1.1 % here.
 TEST(BulletPlant, EmergencyBrakingTravelsLikeTheKinematicPlant) {
-  const std::vector<std::string> common = {"hv.p0_m=-200", "hv.driver={model: arx}"};
+  const std::vector<std::string> common = {"hv.p0_m=-200", "hv.driver={type: arx}"};
   std::vector<std::string> kin = common, bul = common;
   kin.push_back("plant.type=kinematic");
   bul.push_back("plant.type=bullet");

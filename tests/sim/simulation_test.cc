@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -40,9 +41,10 @@ controller: {name: acc}
 
 TEST(KinematicPlant, AvsFollowEquationNine) {
   const WorldSpec w = ParseWorld(kTwoAvs, "w.yaml", ".");
-  KinematicPlant plant(w, std::make_unique<ArxDriver>(w.driver.arx));
+  KinematicPlant plant(w);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(w);
   Scripted ctrl;
-  Simulation sim(w, &ctrl, &plant);
+  Simulation sim(w, &ctrl, &plant, driver.get());
   // Independent recursion: v+ = v + T a, p+ = p + T v; speed stops at 0.
   double p = 0.0, v = 1.0;
   while (!sim.Done()) {
@@ -61,18 +63,93 @@ TEST(KinematicPlant, AvsFollowEquationNine) {
 // Speeds never go below zero, and the logged acceleration is the realised one.
 TEST(KinematicPlant, BrakingStopsAtZero) {
   const WorldSpec w = ParseWorld(kTwoAvs, "w.yaml", ".");
-  KinematicPlant plant(w, std::make_unique<ArxDriver>(w.driver.arx));
+  KinematicPlant plant(w);
   SimState s;
   plant.Reset(&s);
   Command cmd{{-4.0, -4.0}}, applied;
-  plant.Advance(cmd, &s, &applied);
+  const DesiredMotion hv;  // the HV stays at rest
+  plant.Advance(cmd, hv, &s, &applied);
   EXPECT_DOUBLE_EQ(s.av_v_mps[0], 0.6);
   EXPECT_DOUBLE_EQ(s.av_v_mps[1], 0.0);
   EXPECT_DOUBLE_EQ(applied.av_a_mps2[1], 0.0);
   cmd.av_a_mps2 = {-9.0, 0.0};  // beyond a_min: saturated, then stopped at 0
-  plant.Advance(cmd, &s, &applied);
+  plant.Advance(cmd, hv, &s, &applied);
   EXPECT_DOUBLE_EQ(applied.av_a_mps2[0], -4.0);
   EXPECT_NEAR(s.av_v_mps[0], 0.2, 1e-15);
+}
+
+// Simulation::Reset restores t = 0 exactly: the plant (on Bullet its bodies and low
+// level), the driver's memory and random stream, and the controller. A run, a reset and
+// a second run give the same trajectory bytes, on both plants and with both driver
+// types, the sampled ARX+GP included.
+TEST(Simulation, ResetAndRerunGivesTheSameBytes) {
+  const std::string arx_gp = "{type: arx_gp, model: ../models/hv_hitl.yaml, gp: fitc, mode: ";
+  for (const char* plant : {"kinematic", "bullet"}) {
+    for (const std::string& driver : {std::string("{type: arx}"), arx_gp + "mean}", arx_gp + "sample}"}) {
+      SCOPED_TRACE(std::string(plant) + " " + driver);
+      const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml",
+                                    {"duration_s=15", std::string("plant.type=") + plant, "hv.driver=" + driver});
+      LoadedController lc = LoadController(w, kPlugins);
+      const std::unique_ptr<Plant> p = MakePlant(w);
+      const std::unique_ptr<const DriverModel> d = MakeDriver(w);
+      Simulation sim(w, lc.controller.get(), p.get(), d.get());
+      TrajectoryLogger first, second;
+      RunToEnd(&sim, w, {&first});
+      sim.Reset();
+      RunToEnd(&sim, w, {&second});
+      ASSERT_GT(first.csv().size(), 1000u);
+      EXPECT_EQ(first.csv(), second.csv());
+      // And the same as a fresh run.
+      EXPECT_EQ(RunWorld(w, kPlugins).files.at("trajectory.csv"), first.csv());
+    }
+  }
+}
+
+// A crude gap-keeping rule, IDM-like, that reads the gap: it closes the gap error to
+// `gap_target_m` and the speed difference to the car ahead. Nothing else in the loop
+// knows the gap, so a steady gap at the target proves the driver sees it.
+class GapKeeper final : public DriverModel {
+ public:
+  explicit GapKeeper(double gap_target_m) : gap_target_m_(gap_target_m) {}
+  void Reset(const DriverInput&, DriverState* s) const override { s->memory.clear(); }
+  DesiredMotion Step(const DriverInput& in, DriverState*) const override {
+    const double a = std::clamp(0.5 * (in.gap_m - gap_target_m_) + (in.front_v_mps - in.v_mps), -4.0, 2.0);
+    const double v_end = std::max(0.0, in.v_mps + a * in.dt_s);
+    return {in.v_mps, v_end, (v_end - in.v_mps) / in.dt_s};
+  }
+
+ private:
+  double gap_target_m_;
+};
+
+// AVs commanded no acceleration: they cruise at 10 m/s.
+class Cruise final : public Controller {
+ public:
+  int PreviewSteps() const override { return 1; }
+  void Step(const Observation&, Command* cmd, Diagnostics*) override { cmd->av_a_mps2 = {0.0, 0.0}; }
+  void Reset() override {}
+};
+
+TEST(Simulation, GapKeepingDriverHoldsItsGapOnBothPlants) {
+  for (const char* plant : {"kinematic", "bullet"}) {
+    for (const double target_m : {15.0, 25.0}) {
+      SCOPED_TRACE(std::string(plant) + " " + std::to_string(target_m));
+      // The last AV's rear is at -12 - 4.9; the HV starts 35 m behind it.
+      const WorldSpec w = ParseWorld(kTwoAvs, "w.yaml", ".",
+                                     {"duration_s=60", std::string("plant.type=") + plant, "hv.p0_m=-51.9",
+                                      "hv.v0_mps=10", "platoon.avs=[{p0_m: 0, v0_mps: 10}, "
+                                      "{p0_m: -12, v0_mps: 10}]"});
+      const std::unique_ptr<Plant> p = MakePlant(w);
+      const GapKeeper driver(target_m);
+      Cruise ctrl;
+      Simulation sim(w, &ctrl, p.get(), &driver);
+      while (!sim.Done()) sim.Step();
+      const SimState& s = sim.state();
+      const double gap_m = s.av_p_m[1] - w.avs[1].length_m - s.hv_p_m;
+      EXPECT_NEAR(gap_m, target_m, std::string(plant) == "kinematic" ? 0.01 : 0.5);
+      EXPECT_NEAR(s.hv_v_mps, s.av_v_mps[1], 0.05);
+    }
+  }
 }
 
 TEST(Metrics, TimingStatsAgainstHandValues) {
@@ -133,7 +210,7 @@ TEST(EmergencyBraking, PaperWorldRunsThroughSolverFailuresWithoutCollision) {
 // The same braking profile with the human far enough behind that the platoon is not
 // pushed: the controller alone is judged. The ARX driver (eq. 2) drives the HV.
 TEST(EmergencyBraking, WithRoomBehindTheLeaderTracksAndGapsHold) {
-  const WorldSpec w = EmergencyBrakingWorld({"hv.p0_m=-200", "hv.driver={model: arx}"});
+  const WorldSpec w = EmergencyBrakingWorld({"hv.p0_m=-200", "hv.driver={type: arx}"});
   const RunResult r = RunWorld(w, kPlugins);
   auto c = Columns(r);
   // Just before each reference step. The paper's weights (Q1 = Q2 = 5, R = 10, N = 6)

@@ -33,12 +33,13 @@ TEST(TrackWorld, PurePursuitHoldsTheCentrelineThroughABend) {
   PhysicsWorld w(road, 1e-3);
   const VehicleParams p = VehiclePreset("lincoln_mkz_hybrid");
   w.AddVehicle(p, 0.0, 12.0);
-  AccelController c(p, 0.5, 2.0);
-  c.Reset(12.0);
+  const AccelController c(p, 0.5, 2.0);
+  AccelControllerState cs = AccelController::Start(12.0);
   double max_lateral = 0.0, distance = 0.0, max_steer = 0.0;
   double s_prev = w.FrontS(0);
   for (int k = 0; k < 30000 && w.FrontS(0) < 250.0; ++k) {
-    const Pedals pd = c.Step(0.5 * (12.0 - w.Speed(0)), w.Speed(0), w.GradeRad(0), 1e-3, w.drivetrain(0));
+    const Pedals pd = c.Step(0.5 * (12.0 - w.Speed(0)), w.Speed(0), w.GradeRad(0), 1e-3, w.drivetrain(0),
+                               &cs);
     w.SetPedals(0, pd.throttle, pd.brake);
     w.Step();
     max_lateral = std::max(max_lateral, std::abs(w.LateralM(0)));

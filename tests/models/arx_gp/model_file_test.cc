@@ -1,4 +1,4 @@
-#include "models/hv_model.h"
+#include "models/arx_gp/model_file.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "tests/models/arx_gp/trained_model.h"
 
 namespace mixsim {
 namespace {
@@ -63,21 +64,6 @@ std::string LoadError(const std::string& yaml) {
     return e.what();
   }
   return "no error";
-}
-
-// A model trained quickly on one bundled run (every 25th pair, one restart).
-std::shared_ptr<const HvModel> TrainedModel() {
-  static const std::shared_ptr<const HvModel> model = [] {
-    const HitlRun run =
-        LoadHitlRun(std::string(MIXSIM_SOURCE_DIR) + "/data/hitl/scenario2_driverRZ.csv");
-    HvTrainOptions o;
-    o.residuals.subsample = 25;
-    o.exact.restarts = 1;
-    o.fitc.inducing_points = 10;
-    o.seed = 4;
-    return std::make_shared<const HvModel>(TrainHvModel({run}, o));
-  }();
-  return model;
 }
 
 TEST(HvModelFile, ReadsTheSmallModel) {
@@ -169,126 +155,6 @@ TEST(HvModelFile, RejectsBadValuesAndKeys) {
   EXPECT_EQ(LoadError("format: mixsim-hv-model\nversion: 1\nkernel: {\n"),
             "m.yaml:4:1: end of map flow not found");
   EXPECT_THROW(ReadHvModel("/nonexistent/model.yaml"), ConfigError);
-}
-
-TEST(HvModel, CorrectionIsTheGpPosterior) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  GpWorkspace ws = m->MakeWorkspace(GpKind::kFitc);
-  const double a[2] = {12.0, 13.0};
-  const GpPrediction f = m->Correction(GpKind::kFitc, 12.0, 13.0, &ws);
-  EXPECT_EQ(f.mean, m->fitc().Predict(a).mean);
-  EXPECT_EQ(f.latent_var, m->fitc().Predict(a).latent_var);
-  EXPECT_EQ(m->CorrectionMean(GpKind::kFitc, 12.0, 13.0, &ws), f.mean);
-  GpWorkspace we = m->MakeWorkspace(GpKind::kExact);
-  EXPECT_EQ(m->Correction(GpKind::kExact, 12.0, 13.0, &we).mean, m->exact().Predict(a).mean);
-  const GpPrediction none = m->Correction(GpKind::kNone, 12.0, 13.0, nullptr);
-  EXPECT_EQ(none.mean, 0.0);
-  EXPECT_EQ(none.latent_var, 0.0);
-  EXPECT_EQ(ParseGpKind("fitc"), GpKind::kFitc);
-  EXPECT_EQ(ParseGpKind("sparse"), std::nullopt);
-  EXPECT_EQ(ParseGpDriverMode("sample"), GpDriverMode::kSample);
-  EXPECT_EQ(ParseGpDriverMode("Mean"), std::nullopt);
-  EXPECT_EQ(m->provenance().runs[0].file, "scenario2_driverRZ.csv");
-  EXPECT_EQ(m->provenance().inducing_points, 10);
-  EXPECT_EQ(m->inducing_inputs().rows(), 10);
-}
-
-std::vector<double> Drive(DriverModel* d, int steps) {
-  d->Reset(15.0, 15.0);
-  std::vector<double> v;
-  for (int k = 0; k < steps; ++k) v.push_back(d->Step(15.0 + 5.0 * std::sin(0.05 * k)));
-  return v;
-}
-
-TEST(GpDriver, WithoutGpIsTheArxDriver) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  GpDriver gp(m, {GpKind::kNone, GpDriverMode::kMean, 1, false});
-  ArxDriver arx(m->arx());
-  EXPECT_EQ(Drive(&gp, 300), Drive(&arx, 300));
-}
-
-// (10a) recomputed by hand: ARX on its own history plus the FITC mean at the previous output.
-TEST(GpDriver, MeanModeAddsTheGpMeanAtThePreviousOutput) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  GpDriver d(m, {GpKind::kFitc, GpDriverMode::kMean, 1, false});
-  const std::vector<double> got = Drive(&d, 200);
-  History4 y, u;
-  y.fill(15.0);
-  u.fill(15.0);
-  double prev = 15.0;
-  for (int k = 0; k < 200; ++k) {
-    const double av = 15.0 + 5.0 * std::sin(0.05 * k);
-    const double a[2] = {prev, av};
-    const double g = m->fitc().Predict(a).mean;
-    PushHistory(&u, av);
-    const double v_arx = ArxPredict(m->arx(), y, u);
-    PushHistory(&y, v_arx);
-    prev = std::max(0.0, v_arx + g);
-    ASSERT_EQ(got[k], prev) << k;
-  }
-}
-
-// On a physics plant the GP sees the car's real speed, while the ARX keeps its own
-// history (how each was identified): the same recursion with `prev` the perceived speed.
-TEST(GpDriver, PerceivedSpeedFeedsTheGpNotTheArx) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  GpDriver d(m, {GpKind::kFitc, GpDriverMode::kMean, 1, false});
-  d.Reset(15.0, 15.0);
-  History4 y, u;
-  y.fill(15.0);
-  u.fill(15.0);
-  for (int k = 0; k < 50; ++k) {
-    const double real = 14.0 + 0.02 * k;  // the car lags its driver
-    d.PerceiveOwnSpeed(real);
-    const double av = 15.0 + 5.0 * std::sin(0.05 * k);
-    const double got = d.Step(av);
-    const double a[2] = {real, av};
-    PushHistory(&u, av);
-    const double v_arx = ArxPredict(m->arx(), y, u);
-    PushHistory(&y, v_arx);
-    ASSERT_EQ(got, std::max(0.0, v_arx + m->fitc().Predict(a).mean)) << k;
-  }
-  ArxDriver arx(m->arx());
-  arx.Reset(15.0, 15.0);
-  const double free_step = arx.Step(16.0);
-  arx.Reset(15.0, 15.0);
-  arx.PerceiveOwnSpeed(3.0);
-  EXPECT_EQ(arx.Step(16.0), free_step);  // the ARX alone ignores it
-}
-
-TEST(GpDriver, SampleModeIsReproduciblePerSeedAndDiffersAcrossSeeds) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  for (const GpKind kind : {GpKind::kFitc, GpKind::kExact}) {
-    GpDriver a(m, {kind, GpDriverMode::kSample, 7, false});
-    GpDriver b(m, {kind, GpDriverMode::kSample, 7, false});
-    GpDriver c(m, {kind, GpDriverMode::kSample, 8, false});
-    GpDriver mean(m, {kind, GpDriverMode::kMean, 7, false});
-    const std::vector<double> va = Drive(&a, 300);
-    EXPECT_EQ(va, Drive(&b, 300));
-    EXPECT_EQ(va, Drive(&a, 300)) << "Reset() restarts the random stream";
-    EXPECT_NE(va, Drive(&c, 300));
-    EXPECT_NE(va, Drive(&mean, 300));
-    for (const double v : va) ASSERT_GE(v, 0.0);
-  }
-}
-
-TEST(EvaluateHvModel, RmseFollowsEquation8) {
-  const std::shared_ptr<const HvModel> m = TrainedModel();
-  const HitlRun run =
-      LoadHitlRun(std::string(MIXSIM_SOURCE_DIR) + "/data/hitl/scenario1_driverYN.csv");
-  const HvEvaluation none = EvaluateHvModel(*m, run, GpKind::kNone);
-  EXPECT_EQ(none.corrected_mps, none.arx_mps);
-  EXPECT_EQ(none.samples, 1795 - 4);
-  const std::vector<double> arx = ArxOpenLoop(m->arx(), run.LastAvSpeed());
-  double s = 0.0;
-  for (std::size_t k = 4; k < arx.size(); ++k) s += std::pow(arx[k] - run.rows[k].hv_v_mps, 2);
-  EXPECT_NEAR(none.rmse_arx_mps, std::sqrt(s / (arx.size() - 4)), 1e-12);
-  // Same ARX from the same zero start; only the driver's clamp at 0 differs, where the
-  // ARX dips just below zero after the start.
-  EXPECT_NEAR(none.rmse_driver_mps, none.rmse_arx_mps, 1e-6);
-  const HvEvaluation fitc = EvaluateHvModel(*m, run, GpKind::kFitc);
-  EXPECT_EQ(fitc.rmse_arx_mps, none.rmse_arx_mps);
-  EXPECT_LT(fitc.rmse_corrected_mps, fitc.rmse_arx_mps);  // the GP helps one step ahead
 }
 
 }  // namespace
