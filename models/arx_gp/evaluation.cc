@@ -1,6 +1,9 @@
 #include "models/arx_gp/evaluation.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -59,6 +62,97 @@ HvEvaluation EvaluateHvModel(const HvModel& model, const HitlRun& run, GpKind ki
     e.rmse_driver_mps = std::sqrt(s_drv / e.samples);
   }
   return e;
+}
+
+double SquaredErrors::Rmse() const { return n ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0; }
+
+double RunScores::Coverage(long inside) const {
+  return n ? static_cast<double>(inside) / static_cast<double>(n) : 0.0;
+}
+
+void RunScores::Add(const RunScores& o) {
+  arx.Add(o.arx);
+  onestep_exact.Add(o.onestep_exact);
+  onestep_fitc.Add(o.onestep_fitc);
+  rollout_exact.Add(o.rollout_exact);
+  rollout_fitc.Add(o.rollout_fitc);
+  inside_exact += o.inside_exact;
+  inside_fitc += o.inside_fitc;
+  n += o.n;
+}
+
+RunScores ScoreRun(const HvModel& model, const HitlRun& run) {
+  RunScores s;
+  s.file = run.name;
+  const HvEvaluation ex = EvaluateHvModel(model, run, GpKind::kExact);
+  const HvEvaluation fi = EvaluateHvModel(model, run, GpKind::kFitc);
+  const double noise = model.exact().noise_var();
+  const std::size_t first = ex.t_s.size() - static_cast<std::size_t>(ex.samples);
+  for (std::size_t k = first; k < ex.t_s.size(); ++k) {
+    const double y = ex.measured_mps[k];
+    s.arx.Add(ex.arx_mps[k] - y);
+    s.onestep_exact.Add(ex.corrected_mps[k] - y);
+    s.onestep_fitc.Add(fi.corrected_mps[k] - y);
+    s.rollout_exact.Add(ex.driver_mps[k] - y);
+    s.rollout_fitc.Add(fi.driver_mps[k] - y);
+    const double sd_ex = std::sqrt(ex.latent_std_mps[k] * ex.latent_std_mps[k] + noise);
+    const double sd_fi = std::sqrt(fi.latent_std_mps[k] * fi.latent_std_mps[k] + noise);
+    if (std::abs(ex.corrected_mps[k] - y) <= 2.0 * sd_ex) ++s.inside_exact;
+    if (std::abs(fi.corrected_mps[k] - y) <= 2.0 * sd_fi) ++s.inside_fitc;
+    ++s.n;
+  }
+  return s;
+}
+
+double PredictionNsPerPoint(const HvModel& m, GpKind kind) {
+  GpWorkspace ws = m.MakeWorkspace(kind);
+  const Eigen::MatrixXd& x = m.training_inputs();
+  const int reps = kind == GpKind::kFitc ? 200 : 2;
+  volatile double sink = 0.0;  // keeps the loop from being optimised away
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < reps; ++r) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      sink = sink + m.Correction(kind, x(i, 0), x(i, 1), &ws).latent_var;
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return 1e9 * s / (static_cast<double>(reps) * static_cast<double>(x.rows()));
+}
+
+namespace {
+
+nlohmann::ordered_json ScoresJson(const RunScores& s) {
+  return {{"file", s.file},
+          {"n", s.n},
+          {"rmse_arx", s.arx.Rmse()},
+          {"rmse_onestep_exact", s.onestep_exact.Rmse()},
+          {"rmse_onestep_fitc", s.onestep_fitc.Rmse()},
+          {"rmse_rollout_exact", s.rollout_exact.Rmse()},
+          {"rmse_rollout_fitc", s.rollout_fitc.Rmse()},
+          {"coverage_2sigma_exact", s.Coverage(s.inside_exact)},
+          {"coverage_2sigma_fitc", s.Coverage(s.inside_fitc)}};
+}
+
+nlohmann::ordered_json ScoresJson(const std::vector<RunScores>& runs) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const RunScores& s : runs) a.push_back(ScoresJson(s));
+  return a;
+}
+
+}  // namespace
+
+std::string EvaluationJson(const EvaluationReport& r) {
+  nlohmann::ordered_json j;
+  j["model"] = r.model;
+  j["runs"] = ScoresJson(r.runs);
+  j["pooled"] = ScoresJson(r.pooled);
+  if (r.has_leave_one_out) {
+    j["leave_one_run_out"] = {{"runs", ScoresJson(r.leave_one_out_runs)},
+                              {"pooled", ScoresJson(r.leave_one_out_pooled)}};
+  }
+  j["prediction_ns_per_point"] = {{"fitc", std::round(r.prediction_ns_fitc)},
+                                  {"exact", std::round(r.prediction_ns_exact)}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace mixsim
