@@ -1,6 +1,6 @@
 # mixsim human-driver model: the ARX of eq. (2) plus a GP correction of its residual
 # (eq. 3b). GP input (v^H_{k-1}, v^{N_a}_{k-1}) in m/s, target r_k = v^H_k - ARX_k in m/s.
-# Written by models/hv_model.cc; FITC's w and B are recomputed from these at load.
+# Written by models/arx_gp/model_file.cc; FITC's w and B are recomputed from these at load.
 format: mixsim-hv-model
 version: 1
 provenance:
