@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "common/format.h"
 
 namespace mixsim {
 namespace {
@@ -31,12 +32,6 @@ constexpr std::array<Column, 11> kColumns = {{
     {"hv_p_m", &HitlRow::hv_p_m},
     {"hv_pedal", &HitlRow::hv_pedal},
 }};
-
-std::string Fmt(const char* format, double a) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, a);
-  return buf;
-}
 
 std::string BaseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -207,9 +202,9 @@ HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
 
   if (run.collision) {
     const HitlCollision& c = *run.collision;
-    std::string w = run.name + ": rear-end collision at t = " + Fmt("%.2f", c.t_s) + " s (gap " +
-                    Fmt("%.2f", c.gap_m) + " m, HV speed " + Fmt("%.2f", c.hv_v_before_mps) +
-                    " -> " + Fmt("%.2f", c.hv_v_after_mps) + " m/s); ";
+    std::string w = run.name + ": rear-end collision at t = " + FormatFixed(c.t_s, 2) + " s (gap " +
+                    FormatFixed(c.gap_m, 2) + " m, HV speed " + FormatFixed(c.hv_v_before_mps, 2) +
+                    " -> " + FormatFixed(c.hv_v_after_mps, 2) + " m/s); ";
     if (options.cut_at_collision) {
       w += "run cut there, " + std::to_string(keep) + " of " + std::to_string(run.rows_in_file) +
            " rows kept";
@@ -219,8 +214,8 @@ HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
     run.warnings.push_back(std::move(w));
   }
   // Defects, counted over the whole file; "kept" says how many lie in the rows used.
-  DefectTally step{"time step outside [" + Fmt("%g", options.min_step_s) + ", " +
-                   Fmt("%g", options.max_step_s) + "] s"};
+  DefectTally step{"time step outside [" + FormatShortest(options.min_step_s) + ", " +
+                   FormatShortest(options.max_step_s) + "] s"};
   std::vector<DefectTally> accel, speed;
   const std::array<double HitlRow::*, 3> accel_fields = {&HitlRow::av1_a_mps2, &HitlRow::av2_a_mps2,
                                                          &HitlRow::hv_a_mps2};
@@ -230,7 +225,7 @@ HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
   const std::array<const char*, 3> speed_names = {"av1_v_mps", "av2_v_mps", "hv_v_mps"};
   for (int i = 0; i < 3; ++i) {
     accel.push_back({std::string(accel_names[i]) + " beyond +-" +
-                     Fmt("%g", options.max_abs_accel_mps2) + " m/s^2"});
+                     FormatShortest(options.max_abs_accel_mps2) + " m/s^2"});
     speed.push_back({std::string(speed_names[i]) + " negative"});
   }
   DefectTally pedal{"hv_pedal outside [0, 1]"};
@@ -257,8 +252,8 @@ HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
     if (d->count == 0) continue;
     std::string w = run.name + ": " + d->what + " in " + std::to_string(d->count) +
                     (d->count == 1 ? " row" : " rows") + ", first at line " +
-                    std::to_string(d->first_line) + " (t = " + Fmt("%.2f", d->first_t) +
-                    " s: " + Fmt("%g", d->first_value) + ")";
+                    std::to_string(d->first_line) + " (t = " + FormatFixed(d->first_t, 2) +
+                    " s: " + FormatFixed(d->first_value, 2) + ")";
     if (keep < run.rows_in_file) {
       w += d->kept == d->count ? ", all in the kept rows"
            : d->kept == 0      ? ", none in the kept rows"

@@ -129,8 +129,8 @@ TEST(ParseHitlRun, AcceptsAnyColumnOrderAndWarnsOfOddSteps) {
   EXPECT_THAT(run.warnings,
               ElementsAre("x.csv:1:98: unknown column 'extra' ignored",
                           "x.csv: time step outside [0.05, 0.15] s in 1 row, first at line 4 (t = "
-                          "0.40 s: 0.3)",
-                          "x.csv: hv_v_mps negative in 1 row, first at line 3 (t = 0.10 s: -0.5)"));
+                          "0.40 s: 0.30)",
+                          "x.csv: hv_v_mps negative in 1 row, first at line 3 (t = 0.10 s: -0.50)"));
 }
 
 // (2) from zero history, recomputed with plain arrays (index 0 = oldest).
