@@ -1,5 +1,7 @@
 # common/: the bottom layer. Errors with source marks, strict parameter reading (from
-# YAML), the one CSV reader, number formatting, SHA-256. Uses nothing of the project.
+# YAML), the one CSV reader, number formatting, SHA-256, and the run files' names and
+# shared code (run_files: JSON through nlohmann-json). Uses nothing of the project.
+find_package(nlohmann_json 3 REQUIRED)
 add_library(mixsim_common STATIC
   error.cc
   params.cc
@@ -7,7 +9,8 @@ add_library(mixsim_common STATIC
   csv.cc
   format.cc
   sha256.cc
+  run_files.cc
 )
 target_include_directories(mixsim_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mixsim_common PUBLIC yaml-cpp::yaml-cpp)
+target_link_libraries(mixsim_common PUBLIC yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json)
 add_library(mixsim::common ALIAS mixsim_common)

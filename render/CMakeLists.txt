@@ -15,5 +15,5 @@ add_library(mixsim_render STATIC
 target_include_directories(mixsim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mixsim_render PRIVATE GL_GLEXT_PROTOTYPES
   MIXSIM_FONT_FILE="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
-target_link_libraries(mixsim_render PUBLIC PkgConfig::OSMESA PkgConfig::AV ${STB_LIBRARY})
+target_link_libraries(mixsim_render PUBLIC mixsim_common PkgConfig::OSMESA PkgConfig::AV ${STB_LIBRARY})
 add_library(mixsim::render ALIAS mixsim_render)

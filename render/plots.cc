@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,12 +10,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/run_files.h"
 #include "render/run_log.h"
 
 namespace mixsim::render {
 namespace {
 
 namespace fs = std::filesystem;
+namespace rf = run_files;
+namespace col = run_files::col;
 
 // Same hues as the renderer: AVs in blues, the HV in orange.
 std::string VehicleColour(size_t v, size_t n) {
@@ -94,13 +98,13 @@ std::string Header(const PlotOptions& o) {
 }  // namespace
 
 std::vector<std::string> ComparisonControllers(const std::string& compare_dir) {
-  std::ifstream in(fs::path(compare_dir) / "comparison.json");
+  const fs::path file = fs::path(compare_dir) / rf::kComparisonJson;
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<std::string> names;
-  // comparison.json is ours: each controller is a top-level key on a line of its own.
-  for (std::string l; std::getline(in, l);) {
-    if (l.rfind("  \"", 0) != 0) continue;
-    const std::string name = l.substr(3, l.find('"', 3) - 3);
-    if (name != "time_ratio" && fs::exists(fs::path(compare_dir) / name / "trajectory.csv")) names.push_back(name);
+  for (const std::string& name : rf::ComparisonControllers(text.str(), file.string())) {
+    if (fs::exists(fs::path(compare_dir) / name / rf::kTrajectoryCsv)) names.push_back(name);
   }
   return names;
 }
@@ -108,9 +112,9 @@ std::vector<std::string> ComparisonControllers(const std::string& compare_dir) {
 std::vector<std::string> WritePlots(const std::string& dir, const std::string& out_dir, const PlotOptions& o) {
   const fs::path out(out_dir);
   fs::create_directories(out);
-  const bool compare = fs::exists(fs::path(dir) / "comparison.json");
+  const bool compare = fs::exists(fs::path(dir) / rf::kComparisonJson);
   std::vector<std::string> runs = compare ? ComparisonControllers(dir) : std::vector<std::string>{""};
-  if (compare && runs.empty()) throw std::runtime_error(dir + ": comparison.json names no run directory");
+  if (compare && runs.empty()) throw std::runtime_error(dir + ": " + rf::kComparisonJson + " names no run directory");
   std::vector<RunLog> logs;
   for (const std::string& r : runs) logs.push_back(LoadRunLog((fs::path(dir) / r).string()));
   const std::vector<std::string>& veh = logs.front().vehicles;
@@ -120,16 +124,18 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
 
   std::vector<Series> speeds, positions, gaps, accs;
   for (size_t r = 0; r < runs.size(); ++r) {
-    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / "trajectory.csv").string();
+    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / rf::kTrajectoryCsv).string();
     const std::string suffix = compare ? " (" + runs[r] + ")" : "";
     const int dash = static_cast<int>(r % 5) + 1;
-    if (r == 0) speeds.push_back(Column(csv, "v_ref_mps", "reference", "#000000", 3));
+    if (r == 0) speeds.push_back(Column(csv, col::kVRef, "reference", "#000000", 3));
     for (size_t v = 0; v < n; ++v) {
-      speeds.push_back(Column(csv, veh[v] + "_v_mps", veh[v] + suffix, VehicleColour(v, n), dash));
-      positions.push_back(Column(csv, veh[v] + "_p_m", veh[v] + suffix, VehicleColour(v, n), dash));
+      speeds.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kSpeed), veh[v] + suffix, VehicleColour(v, n), dash));
+      positions.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kPosition), veh[v] + suffix, VehicleColour(v, n), dash));
       if (v + 1 < n) {
-        accs.push_back(Column(csv, veh[v] + "_a_mps2", veh[v] + suffix, VehicleColour(v, n), dash));
-        gaps.push_back(Column(csv, "gap_" + veh[v] + "_" + veh[v + 1] + "_m", veh[v] + "-" + veh[v + 1] + suffix,
+        // Realised accelerations: on a physics plant they show what the command hides
+        // (the spikes of a contact, a braking limit below the command).
+        accs.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kAccel), veh[v] + suffix, VehicleColour(v, n), dash));
+        gaps.push_back(Column(csv, rf::GapColumn(veh[v], veh[v + 1]), veh[v] + "-" + veh[v + 1] + suffix,
                               VehicleColour(v + 1, n), dash));
       }
     }
@@ -144,7 +150,7 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
       if (plan.size() == n && !plan[n - 1].std_m.empty() && plan[n - 1].std_m[0] > 0) has_std = true;
     }
     if (!has_std) continue;
-    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / "plan.csv").string();
+    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / rf::kPlanCsv).string();
     Series s = Column(csv, "", "Δ + 2σ, HV one step ahead" + (compare ? " (" + runs[r] + ")" : ""), "#c00000",
                       static_cast<int>(r % 5) + 1);
     s.using_expr = "1:((strcol(2) eq " + Quote(veh[n - 1]) + " && $3 == 1) ? " + std::to_string(delta) + " + 2 * $5 : NaN)";
@@ -172,18 +178,17 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
   // A physics run (trajectory.csv has the plant's low level): how well each vehicle
   // did what was asked of it, and how far it strayed from the road's centreline.
   if (!compare) {
-    const std::string csv = fs::absolute(fs::path(dir) / "trajectory.csv").string();
-    std::string header;
-    std::getline(std::ifstream(csv) >> std::ws, header);
-    if (header.find("," + veh[0] + "_a_cmd_mps2,") != std::string::npos) {
+    const std::vector<std::string>& columns = logs.front().columns;
+    if (std::find(columns.begin(), columns.end(), rf::VehicleColumn(veh[0], col::kThrottle)) != columns.end()) {
+      const std::string csv = fs::absolute(fs::path(dir) / rf::kTrajectoryCsv).string();
       std::vector<Series> low, lateral;
       for (size_t v = 0; v < n; ++v) {
         const std::string asked = v + 1 < n ? " commanded" : " driver-desired";
-        low.push_back(Column(csv, veh[v] + "_a_cmd_mps2", veh[v] + asked, VehicleColour(v, n), 2));
-        low.push_back(Column(csv, veh[v] + "_a_achieved_mps2", veh[v] + " achieved", VehicleColour(v, n), 1));
-        lateral.push_back(Column(csv, veh[v] + "_lateral_m", veh[v], VehicleColour(v, n), 1));
+        low.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kAccelCmd), veh[v] + asked, VehicleColour(v, n), 2));
+        low.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kAccel), veh[v] + " realised", VehicleColour(v, n), 1));
+        lateral.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kLateral), veh[v], VehicleColour(v, n), 1));
       }
-      add("low_level.png", "Commanded and achieved accelerations", "acceleration [m/s²]", low, 0);
+      add("low_level.png", "Commanded and realised accelerations", "acceleration [m/s²]", low, 0);
       add("lateral.png", "Offset from the road centreline", "lateral offset [m]", lateral, 0);
     }
   }

@@ -1,7 +1,8 @@
 // Figures like the paper's Figs. 7-12, drawn by gnuplot (a subprocess) from a run's
 // or a comparison's CSV files: speeds with the reference, positions, gaps with the
 // Δ line (and, zoomed, near Δ), and AV accelerations; for a physics run also the
-// commanded against the achieved accelerations and the offsets from the centreline.
+// commanded against the realised accelerations and the offsets from the centreline.
+// Accelerations are the realised ones (trajectory.csv's `<veh>_a_mps2`).
 #pragma once
 
 #include <string>

@@ -8,198 +8,137 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/error.h"
+#include "common/run_files.h"
+
 namespace mixsim::render {
 namespace {
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  for (;;) {
-    const size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
+namespace rf = run_files;
+namespace col = run_files::col;
+
+bool EndsWith(const std::string& s, std::string_view suffix) {
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-double Num(const std::string& s, const std::string& file, int line) {
-  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
-  try {
-    size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used == s.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw std::runtime_error(file + ":" + std::to_string(line) + ": expected a number, got '" + s + "'");
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    if (!l.empty()) out.push_back(l);
-  }
-  return out;
-}
-
-// The manifest is ours and flat enough that a key search beats a JSON dependency.
-std::string JsonString(const std::string& json, const std::string& key) {
-  const size_t k = json.find("\"" + key + "\"");
-  if (k == std::string::npos) return "";
-  const size_t q = json.find('"', json.find(':', k) + 1);
-  if (q == std::string::npos) return "";
-  return json.substr(q + 1, json.find('"', q + 1) - q - 1);
-}
-
-double JsonNumber(const std::string& json, const std::string& key) {
-  const size_t k = json.find("\"" + key + "\"");
-  if (k == std::string::npos) return 0.0;
-  return std::strtod(json.c_str() + json.find(':', k) + 1, nullptr);
-}
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
 RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
   RunLog log;
-  const auto traj = files.find("trajectory.csv");
-  if (traj == files.end()) throw std::runtime_error("trajectory.csv: missing from the run");
-  const std::vector<std::string> lines = Lines(traj->second);
-  if (lines.empty()) throw std::runtime_error("trajectory.csv: empty");
-  const std::vector<std::string> header = SplitCsv(lines[0]);
-  std::vector<int> p_col, v_col, a_col, gap_col;
-  for (size_t c = 0; c < header.size(); ++c) {
-    const std::string& h = header[c];
-    auto ends = [&](const std::string& s) {
-      return h.size() > s.size() && h.compare(h.size() - s.size(), s.size(), s) == 0;
-    };
+  const auto traj = files.find(rf::kTrajectoryCsv);
+  if (traj == files.end()) throw ConfigError(std::string(rf::kTrajectoryCsv) + ": missing from the run");
+  const CsvTable t = CsvTable::Parse(traj->second, rf::kTrajectoryCsv);
+  const std::string expected = "t_s, v_ref_mps and <veh>_p_m, <veh>_v_mps per vehicle";
+  log.columns = t.header();
+  const int t_col = t.Require(col::kTime, expected);
+  const int vref_col = t.Require(col::kVRef, expected);
+  std::vector<int> gap_col;
+  for (size_t c = 0; c < t.header().size(); ++c) {
+    const std::string& h = t.header()[c];
     if (h.rfind("gap_", 0) == 0) {
       gap_col.push_back(static_cast<int>(c));
-    } else if (ends("_p_m")) {
-      log.vehicles.push_back(h.substr(0, h.size() - 4));
-      p_col.push_back(static_cast<int>(c));
-    } else if (ends("_v_mps") && h != "v_ref_mps") {
-      v_col.push_back(static_cast<int>(c));
-    } else if (ends("_a_mps2")) {
-      a_col.push_back(static_cast<int>(c));
+    } else if (EndsWith(h, col::kPosition)) {
+      log.vehicles.push_back(h.substr(0, h.size() - std::string_view(col::kPosition).size()));
     }
   }
-  if (log.vehicles.empty() || v_col.size() != p_col.size() || header[0] != "t_s") {
-    throw std::runtime_error("trajectory.csv:1: unexpected header '" + lines[0] + "'");
+  if (log.vehicles.empty()) {
+    t.Fail(CsvTable::kHeader, 0, "expected a <veh>_p_m column per vehicle, got none");
   }
-  // Optional `<veh>_lateral_m` columns (curved-road runs); -1 where a vehicle has none.
-  std::vector<int> lat_col;
+  // Per vehicle; `<veh>_a_mps2` and `<veh>_lateral_m` (curved-road runs) are optional, -1.
+  std::vector<int> p_col, v_col, a_col, lat_col;
   for (const std::string& veh : log.vehicles) {
-    const auto c = std::find(header.begin(), header.end(), veh + "_lateral_m");
-    lat_col.push_back(c == header.end() ? -1 : static_cast<int>(c - header.begin()));
+    p_col.push_back(t.Require(rf::VehicleColumn(veh, col::kPosition), expected));
+    v_col.push_back(t.Require(rf::VehicleColumn(veh, col::kSpeed), expected));
+    a_col.push_back(t.Find(rf::VehicleColumn(veh, col::kAccel)));
+    lat_col.push_back(t.Find(rf::VehicleColumn(veh, col::kLateral)));
   }
   const bool any_lateral = std::any_of(lat_col.begin(), lat_col.end(), [](int c) { return c >= 0; });
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> f = SplitCsv(lines[i]);
-    const int ln = static_cast<int>(i) + 1;
-    if (f.size() != header.size()) {
-      throw std::runtime_error("trajectory.csv:" + std::to_string(ln) + ": expected " +
-                               std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
-    }
+  if (t.num_rows() == 0) throw ConfigError(SourceMark{rf::kTrajectoryCsv, 2, 1}, "", "expected rows, got none");
+  for (size_t i = 0; i < t.num_rows(); ++i) {
+    const bool last = i + 1 == t.num_rows();
     LogRow r;
-    r.t_s = Num(f[0], "trajectory.csv", ln);
-    r.v_ref_mps = Num(f[1], "trajectory.csv", ln);
-    for (size_t v = 0; v < p_col.size(); ++v) {
-      r.p_m.push_back(Num(f[p_col[v]], "trajectory.csv", ln));
-      r.v_mps.push_back(Num(f[v_col[v]], "trajectory.csv", ln));
-      r.a_mps2.push_back(v < a_col.size() ? Num(f[a_col[v]], "trajectory.csv", ln) : 0.0);
+    r.t_s = t.Number(i, t_col);
+    r.v_ref_mps = t.Number(i, vref_col);
+    for (size_t v = 0; v < log.vehicles.size(); ++v) {
+      r.p_m.push_back(t.Number(i, p_col[v]));
+      r.v_mps.push_back(t.Number(i, v_col[v]));
+      // The final row has no step, so no acceleration (docs/worlds.md).
+      const int a = a_col[v];
+      r.a_mps2.push_back(a < 0 || (last && t.Text(i, a).empty()) ? kNaN : t.Number(i, a));
     }
-    for (int c : gap_col) r.gap_m.push_back(Num(f[c], "trajectory.csv", ln));
+    for (int c : gap_col) r.gap_m.push_back(t.Number(i, c));
     if (any_lateral) {
-      for (int c : lat_col) {
-        r.lateral_m.push_back(c < 0 ? std::numeric_limits<double>::quiet_NaN() : Num(f[c], "trajectory.csv", ln));
-      }
+      for (int c : lat_col) r.lateral_m.push_back(c < 0 ? kNaN : t.Number(i, c));
     }
     log.rows.push_back(std::move(r));
   }
-  if (log.rows.empty()) throw std::runtime_error("trajectory.csv: no rows");
 
   // Rows are at multiples of dt from t_0, so a time maps to its row by rounding.
   const double dt = log.rows.size() > 1 ? log.rows[1].t_s - log.rows[0].t_s : 1.0;
-  auto row_of = [&](double t) {
-    const long k = std::lround((t - log.rows[0].t_s) / dt);
+  auto row_of = [&](double time) {
+    const long k = std::lround((time - log.rows[0].t_s) / dt);
     return k < 0 || k >= static_cast<long>(log.rows.size()) ? -1L : k;
   };
   log.plans.assign(log.rows.size(), {});
-  log.controller_time_s.assign(log.rows.size(), std::numeric_limits<double>::quiet_NaN());
-  if (const auto plan = files.find("plan.csv"); plan != files.end()) {
-    const std::vector<std::string> pl = Lines(plan->second);
-    for (size_t i = 1; i < pl.size(); ++i) {
-      const std::vector<std::string> f = SplitCsv(pl[i]);
-      const int ln = static_cast<int>(i) + 1;
-      if (f.size() != 5) throw std::runtime_error("plan.csv:" + std::to_string(ln) + ": expected 5 fields");
-      const long k = row_of(Num(f[0], "plan.csv", ln));
-      const auto v = std::find(log.vehicles.begin(), log.vehicles.end(), f[1]);
+  log.controller_time_s.assign(log.rows.size(), kNaN);
+  if (const auto plan = files.find(rf::kPlanCsv); plan != files.end()) {
+    const CsvTable pl = rf::ReadCsvWithHeader(plan->second, rf::kPlanCsv, rf::PlanColumns());
+    for (size_t i = 0; i < pl.num_rows(); ++i) {
+      const long k = row_of(pl.Number(i, 0));
+      const auto v = std::find(log.vehicles.begin(), log.vehicles.end(), pl.Text(i, 1));
       if (k < 0 || v == log.vehicles.end()) continue;
       auto& tracks = log.plans[k];
       tracks.resize(log.vehicles.size());
       PlanTrack& tr = tracks[v - log.vehicles.begin()];
-      tr.p_m.push_back(Num(f[3], "plan.csv", ln));
-      tr.std_m.push_back(Num(f[4], "plan.csv", ln));
+      tr.p_m.push_back(pl.Number(i, 3));
+      tr.std_m.push_back(pl.Number(i, 4));
     }
   }
-  if (const auto timing = files.find("timing.csv"); timing != files.end()) {
-    const std::vector<std::string> tl = Lines(timing->second);
-    for (size_t i = 1; i < tl.size(); ++i) {
-      const std::vector<std::string> f = SplitCsv(tl[i]);
-      if (f.size() != 2) continue;
-      const int ln = static_cast<int>(i) + 1;
-      const long k = row_of(Num(f[0], "timing.csv", ln));
-      if (k >= 0) log.controller_time_s[k] = Num(f[1], "timing.csv", ln);
+  if (const auto timing = files.find(rf::kTimingCsv); timing != files.end()) {
+    const CsvTable tl = rf::ReadCsvWithHeader(timing->second, rf::kTimingCsv, rf::TimingColumns());
+    for (size_t i = 0; i < tl.num_rows(); ++i) {
+      const long k = row_of(tl.Number(i, 0));
+      if (k >= 0) log.controller_time_s[k] = tl.Number(i, 1);
     }
   }
-  if (const auto m = files.find("manifest.json"); m != files.end()) {
-    const size_t c = m->second.find("\"controller\"");
-    log.controller = c == std::string::npos ? "" : JsonString(m->second.substr(c + 12), "name");
-    log.world_name = JsonString(m->second, "world_name");
-    log.delta_m = JsonNumber(m->second, "delta_m");
+  if (const auto m = files.find(rf::kManifestJson); m != files.end()) {
+    const rf::Manifest manifest = rf::ParseManifest(m->second);
+    log.controller = manifest.controller_name;
+    log.world_name = manifest.world_name;
+    log.delta_m = manifest.delta_m;
   }
-  if (const auto t = files.find("track.csv"); t != files.end()) log.track = ParseTrackCsv(t->second);
+  if (const auto tr = files.find(rf::kTrackCsv); tr != files.end()) log.track = ParseTrackCsv(tr->second);
   return log;
 }
 
 std::vector<TrackSample> ParseTrackCsv(const std::string& text) {
-  static const std::string kHeader = "s_m,x_m,y_m,z_m,heading_rad,half_width_m";
-  const std::vector<std::string> lines = Lines(text);
-  if (lines.empty()) throw std::runtime_error("track.csv: empty");
-  if (lines[0] != kHeader) {
-    throw std::runtime_error("track.csv:1: expected the header '" + kHeader + "', got '" + lines[0] + "'");
-  }
+  const CsvTable t = rf::ReadCsvWithHeader(text, rf::kTrackCsv, rf::TrackColumns());
   std::vector<TrackSample> track;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::vector<std::string> f = SplitCsv(lines[i]);
-    const int ln = static_cast<int>(i) + 1;
-    const std::string at = "track.csv:" + std::to_string(ln) + ": ";
-    if (f.size() != 6) {
-      throw std::runtime_error(at + "expected 6 fields, got " + std::to_string(f.size()));
-    }
+  for (size_t i = 0; i < t.num_rows(); ++i) {
     double v[6];
-    for (int c = 0; c < 6; ++c) {
-      v[c] = Num(f[c], "track.csv", ln);
-      if (!std::isfinite(v[c])) throw std::runtime_error(at + "expected a number, got '" + f[c] + "'");
+    for (int c = 0; c < 6; ++c) v[c] = t.Number(i, c);
+    const TrackSample s{v[0], v[1], v[2], v[3], v[4], v[5]};
+    if (!track.empty() && !(s.s_m > track.back().s_m)) {
+      t.Fail(i, 0, "s_m: expected an increasing value, got " + std::string(t.Text(i, 0)) + " after " +
+                       std::string(t.Text(i - 1, 0)));
     }
-    const TrackSample t{v[0], v[1], v[2], v[3], v[4], v[5]};
-    if (!track.empty() && !(t.s_m > track.back().s_m)) {
-      throw std::runtime_error(at + "expected s_m to increase, got " + f[0] + " after " +
-                               SplitCsv(lines[i - 1])[0]);
+    if (!(s.half_width_m > 0)) {
+      t.Fail(i, 5, "half_width_m: expected a number > 0, got " + std::string(t.Text(i, 5)));
     }
-    if (!(t.half_width_m > 0)) throw std::runtime_error(at + "expected half_width_m > 0, got " + f[5]);
-    track.push_back(t);
+    track.push_back(s);
   }
   if (track.size() < 2) {
-    throw std::runtime_error("track.csv: expected at least 2 samples, got " + std::to_string(track.size()));
+    throw ConfigError(SourceMark{rf::kTrackCsv, 0, 0}, "",
+                      "expected at least 2 samples, got " + std::to_string(track.size()));
   }
   return track;
 }
 
 RunLog LoadRunLog(const std::string& run_dir) {
   std::map<std::string, std::string> files;
-  for (const char* name : {"trajectory.csv", "plan.csv", "timing.csv", "manifest.json", "track.csv"}) {
+  for (const char* name : {rf::kTrajectoryCsv, rf::kPlanCsv, rf::kTimingCsv, rf::kManifestJson, rf::kTrackCsv}) {
     const std::filesystem::path p = std::filesystem::path(run_dir) / name;
     std::ifstream in(p, std::ios::binary);
     if (!in) continue;
@@ -207,8 +146,8 @@ RunLog LoadRunLog(const std::string& run_dir) {
     s << in.rdbuf();
     files[name] = s.str();
   }
-  if (!files.count("trajectory.csv")) {
-    throw std::runtime_error(run_dir + ": not a run directory (no trajectory.csv)");
+  if (!files.count(rf::kTrajectoryCsv)) {
+    throw ConfigError(run_dir + ": not a run directory (no " + rf::kTrajectoryCsv + ")");
   }
   return ParseRunLog(files);
 }

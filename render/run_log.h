@@ -13,7 +13,9 @@ namespace mixsim::render {
 
 struct LogRow {
   double t_s = 0.0, v_ref_mps = 0.0;
-  std::vector<double> p_m, v_mps, a_mps2;  // per vehicle, AVs leader first then the HV
+  // Per vehicle, AVs leader first then the HV; a_mps2 is the acceleration realised
+  // over [t, t + dt) (NaN on the final row, or where the file has no such column).
+  std::vector<double> p_m, v_mps, a_mps2;
   std::vector<double> gap_m;               // gap_m[i]: vehicle i to vehicle i+1
   // Per vehicle, signed offset from the centreline (+ left); NaN where `<veh>_lateral_m`
   // is not logged, empty when no vehicle's is.
@@ -27,12 +29,13 @@ struct PlanTrack {
 
 struct RunLog {
   std::vector<std::string> vehicles;  // av1, av2, ..., hv
+  std::vector<std::string> columns;   // trajectory.csv's header
   std::vector<LogRow> rows;           // 10 Hz (the world's dt_s)
   // plans[k][v]: the plan made at rows[k].t_s for vehicle v (empty when not logged).
   std::vector<std::vector<PlanTrack>> plans;
   std::vector<double> controller_time_s;  // per row; NaN when missing
   std::string controller, world_name;
-  double delta_m = 0.0;  // 0 when the manifest predates delta_m
+  double delta_m = 0.0;  // 0 without a manifest
   // track.csv's centreline; empty for a straight road along x.
   std::vector<TrackSample> track;
 
@@ -53,13 +56,14 @@ struct FrameState {
   std::vector<double> lateral_m;                    // per vehicle; empty or NaN when not logged
 };
 
-// `files` maps file name to content, as RunResult::files does. Throws
-// std::runtime_error naming the file and line on a malformed log.
+// `files` maps file name to content, as RunResult::files does. Throws ConfigError
+// "file:line:col: ..." on a malformed file (a missing column, an empty or non-numeric
+// field; only the final row's accelerations may be empty, and read as NaN).
 RunLog ParseRunLog(const std::map<std::string, std::string>& files);
 RunLog LoadRunLog(const std::string& run_dir);
 // track.csv alone (`text` is its content): header s_m,x_m,y_m,z_m,heading_rad,half_width_m,
-// then two rows or more with s strictly increasing. Throws std::runtime_error
-// "track.csv:LINE: ..." on the first malformed line.
+// then two rows or more with s strictly increasing. Throws ConfigError
+// "track.csv:LINE:COL: ..." on the first malformed field.
 std::vector<TrackSample> ParseTrackCsv(const std::string& text);
 
 FrameState FrameAt(const RunLog& log, double t_s);

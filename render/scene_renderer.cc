@@ -129,7 +129,7 @@ Camera ParseCamera(const std::string& name) {
 struct SceneRenderer::Gl {
   OSMesaContext ctx = nullptr;
   GLuint scene_prog = 0, hud_prog = 0, vao = 0, scene_vbo = 0, hud_vao = 0, hud_vbo = 0, atlas = 0;
-  std::unique_ptr<HudFont> font, small_font;
+  std::unique_ptr<HudFont> font;
   std::vector<HudVertex> hud;
 
   void Text(const HudFont& f, const std::string& s, float x, float y, Rgba c) {

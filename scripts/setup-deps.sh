@@ -10,6 +10,8 @@ packages=(
   build-essential cmake pkg-config git
   # libraries the simulator and controllers link
   libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev libcli11-dev libnlopt-cxx-dev
+  # run files (JSON)
+  nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # physics plant

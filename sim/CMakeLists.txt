@@ -16,6 +16,7 @@ add_library(mixsim_sim STATIC
   kinematic_plant.cc
   simulation.cc
   metrics.cc
+  metric_list.cc
   output.cc
   runner.cc
   comparison.cc

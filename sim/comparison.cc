@@ -1,112 +1,106 @@
 #include "sim/comparison.h"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <limits>
 #include <sstream>
 
-#include "sim/output.h"
+#include <nlohmann/json.hpp>
+
+#include "common/format.h"
+#include "common/run_files.h"
 
 namespace mixsim {
 namespace {
 
-std::string Indent(const std::string& json, const std::string& pad) {
-  std::string out;
-  std::istringstream in(json);
-  bool first = true;
-  for (std::string line; std::getline(in, line);) {
-    out += (first ? "" : "\n" + pad) + line;
-    first = false;
-  }
-  return out;
+double MeanTime(const RunMetrics& m) { return m.controller_time.mean_s; }
+
+struct Section {
+  ReportSection id;
+  const char* title;
+};
+const Section kSections[] = {
+    {ReportSection::kDistanceAndGap, "Distance travelled and minimum AV-HV gap (paper Tables II and III)"},
+    {ReportSection::kSafety, "Safety margins"},
+    {ReportSection::kTiming, "Controller time per step (paper Table IV)"},
+};
+
+std::string TableRow(const std::vector<std::string>& cells) {
+  std::string o = "|";
+  for (const std::string& c : cells) o += " " + c + " |";
+  return o + "\n";
 }
 
-std::string F(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
+// One section's table: a row per controller (and one with the paper's values where the
+// world lists any), a column per value the metrics of the section show. Columns come
+// from the first run, so a metric that does not apply to it (physics only) is left out.
+void SectionTable(std::ostringstream& o, const Section& s, const WorldSpec& world,
+                  const std::vector<ComparisonEntry>& runs, const std::vector<MetricDef>& metrics) {
+  const std::vector<std::string> vehicles = VehicleNames(world.NumAvs());
+  std::vector<const MetricDef*> defs;
+  for (const MetricDef& d : metrics) {
+    if (d.section == s.id && !MetricColumns(d, runs.front().metrics, vehicles).empty()) defs.push_back(&d);
+  }
+  if (defs.empty()) return;
+  const bool timing = s.id == ReportSection::kTiming;
+  std::vector<std::string> head = {"controller"};
+  for (const MetricDef* d : defs) {
+    for (const MetricColumn& c : MetricColumns(*d, runs.front().metrics, vehicles)) head.push_back(c.heading);
+  }
+  if (timing) head.push_back("mean / " + runs.front().controller);
+  o << "\n## " << s.title << "\n\n" << TableRow(head) << "|---|";
+  for (size_t i = 1; i < head.size(); ++i) o << "---:|";
+  o << "\n";
+  const double base = MeanTime(runs.front().metrics);
+  for (const ComparisonEntry& r : runs) {
+    std::vector<std::string> row = {r.controller}, paper = {r.controller + " (paper)"};
+    bool any_paper = false;
+    const auto p = world.paper.find(r.controller);
+    for (const MetricDef* d : defs) {
+      for (const MetricColumn& c : MetricColumns(*d, r.metrics, vehicles)) {
+        row.push_back(c.value);
+        std::string pv;
+        if (p != world.paper.end() && d->paper) {
+          const double v = d->paper(p->second, c.entry);
+          if (std::isfinite(v)) pv = FormatMetricValue(*d, v), any_paper = true;
+        }
+        paper.push_back(pv);
+      }
+    }
+    if (timing) row.push_back(base > 0 ? FormatFixed(MeanTime(r.metrics) / base, 3) : "-");
+    o << TableRow(row);
+    if (any_paper) {
+      paper.resize(row.size());
+      o << TableRow(paper);
+    }
+  }
 }
 
 }  // namespace
 
-std::string ComparisonJson(const WorldSpec& world, const std::vector<ComparisonEntry>& runs) {
-  std::ostringstream o;
-  o << "{\n";
-  for (const ComparisonEntry& r : runs) {
-    o << "  \"" << r.controller << "\": " << Indent(MetricsJson(world, r.metrics), "  ") << ",\n";
-  }
-  o << "  \"time_ratio\": {";
-  const double base = runs.empty() ? 0.0 : runs.front().metrics.controller_time.mean_s;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const double ratio = base > 0.0 ? runs[i].metrics.controller_time.mean_s / base : 0.0;
-    o << (i ? ", " : "") << "\"" << runs[i].controller << "\": " << FormatShortest(ratio);
-  }
-  o << "}\n}\n";
-  return o.str();
+std::string ComparisonJson(const WorldSpec& world, const std::vector<ComparisonEntry>& runs,
+                           const std::vector<MetricDef>& metrics) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const ComparisonEntry& r : runs) j[r.controller] = MetricsToJson(world, r.metrics, metrics);
+  nlohmann::ordered_json ratio = nlohmann::ordered_json::object();
+  const double base = runs.empty() ? 0.0 : MeanTime(runs.front().metrics);
+  for (const ComparisonEntry& r : runs) ratio[r.controller] = base > 0.0 ? MeanTime(r.metrics) / base : 0.0;
+  j[run_files::kTimeRatioKey] = std::move(ratio);
+  return j.dump(2) + "\n";
 }
 
-std::string ComparisonMarkdown(const WorldSpec& world, const std::vector<ComparisonEntry>& runs) {
-  const std::vector<std::string> names = VehicleNames(world.NumAvs());
+std::string ComparisonMarkdown(const WorldSpec& world, const std::vector<ComparisonEntry>& runs,
+                               const std::vector<MetricDef>& metrics) {
   std::ostringstream o;
   o << "# " << world.name << ": controller comparison\n\n";
   if (!world.description.empty()) o << world.description << "\n\n";
-  o << "World `" << world.source_file << "`, " << world.Steps() << " steps of " << world.dt_s
+  o << "World `" << world.source_file << "`, " << world.Steps() << " steps of " << FormatShortest(world.dt_s)
     << " s, plant `" << world.plant.type << "`. Every controller drives the same world and the same "
-    << "human-driver model.\n\n";
-  o << "## Distance travelled and minimum AV-HV gap (paper Tables II and III)\n\n| controller |";
-  for (const std::string& n : names) o << " " << n << " [m] |";
-  o << " min AV-HV [m] | min AV-AV [m] | collisions | solver failures |\n|---|";
-  for (size_t i = 0; i < names.size(); ++i) o << "---:|";
-  o << "---:|---:|---:|---:|\n";
-  for (const ComparisonEntry& r : runs) {
-    o << "| " << r.controller << " |";
-    for (double d : r.metrics.distance_m) o << " " << F(d, 2) << " |";
-    o << " " << F(r.metrics.min_gap_av_hv_m, 2) << " | " << F(r.metrics.min_gap_av_av_m, 2) << " | "
-      << r.metrics.collisions << " | " << r.metrics.solver_failures << " |\n";
-    const auto p = world.paper.find(r.controller);
-    if (p != world.paper.end()) {
-      o << "| " << r.controller << " (paper) |";
-      for (const std::string& n : names) {
-        const auto d = p->second.distance_m.find(n);
-        o << " " << (d == p->second.distance_m.end() ? "" : F(d->second, 2)) << " |";
-      }
-      o << " " << (p->second.has_min_gap ? F(p->second.min_gap_av_hv_m, 2) : "") << " | | | |\n";
-    }
+    << "human-driver model.\n";
+  if (!runs.empty()) {
+    for (const Section& s : kSections) SectionTable(o, s, world, runs, metrics);
   }
-  // Safety beyond the minimum gap: the worst pair and the worst vehicle of each run.
-  o << "\n## Safety margins\n\n| controller | time below Δ [s] | min TTC [s] | max decel [m/s²] | "
-       "max jerk [m/s³] |";
-  const bool physics = !runs.empty() && !runs.front().metrics.max_lateral_m.empty();
-  if (physics) o << " max lateral [m] | off road [s] |";
-  o << "\n|---|---:|---:|---:|---:|" << (physics ? "---:|---:|" : "") << "\n";
-  const auto worst = [](const std::vector<double>& v, bool lowest) {
-    double w = lowest ? std::numeric_limits<double>::infinity() : 0.0;
-    for (double x : v) w = lowest ? std::min(w, x) : std::max(w, x);
-    return w;
-  };
-  for (const ComparisonEntry& r : runs) {
-    const RunMetrics& m = r.metrics;
-    const double ttc = worst(m.min_ttc_s, true);
-    o << "| " << r.controller << " | " << F(m.time_below_delta_s, 1) << " | "
-      << (std::isinf(ttc) ? "never closing" : F(ttc, 2)) << " | " << F(worst(m.max_decel_mps2, false), 2)
-      << " | " << F(worst(m.max_jerk_mps3, false), 1) << " |";
-    if (physics) o << " " << F(worst(m.max_lateral_m, false), 3) << " | " << F(m.off_road_s, 1) << " |";
-    o << "\n";
-  }
-  if (physics) {
+  if (!runs.empty() && !runs.front().metrics.max_lateral_m.empty()) {
     o << "\nOn the physics plant a collision is two chassis bodies touching; accelerations are the "
          "realised ones.\n";
-  }
-  o << "\n## Controller time per step (paper Table IV)\n\n"
-    << "| controller | mean [ms] | max [ms] | std [ms] | p99 [ms] | mean / " 
-    << (runs.empty() ? "" : runs.front().controller) << " |\n|---|---:|---:|---:|---:|---:|\n";
-  const double base = runs.empty() ? 0.0 : runs.front().metrics.controller_time.mean_s;
-  for (const ComparisonEntry& r : runs) {
-    const TimingStats& t = r.metrics.controller_time;
-    o << "| " << r.controller << " | " << F(1e3 * t.mean_s, 3) << " | " << F(1e3 * t.max_s, 3)
-      << " | " << F(1e3 * t.std_s, 3) << " | " << F(1e3 * t.p99_s, 3) << " | "
-      << (base > 0 ? F(t.mean_s / base, 3) : "-") << " |\n";
   }
   o << "\nTimes are wall clock on the machine that ran the comparison; they vary between runs, "
        "everything else is reproducible.\n";

@@ -30,13 +30,6 @@ std::vector<double> Gaps(const SimState& s) {
   return g;
 }
 
-std::vector<std::string> VehicleNames(int num_avs) {
-  std::vector<std::string> names;
-  for (int i = 0; i < num_avs; ++i) names.push_back("av" + std::to_string(i + 1));
-  names.push_back("hv");
-  return names;
-}
-
 void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   world_ = &world;
   m_ = RunMetrics{};

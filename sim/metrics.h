@@ -1,10 +1,12 @@
-// Safety, efficiency and timing figures of one run (metrics.json).
+// Safety, efficiency and timing figures of one run, as computed from the states. How
+// each is written to metrics.json, the table and the report: sim/metric_list.h.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "common/run_files.h"
 #include "sim/simulation.h"
 
 namespace mixsim {
@@ -72,7 +74,7 @@ class MetricsCollector final : public RunObserver {
   std::int64_t steps_off_road_ = 0;
 };
 
-// The names used in files and tables: av1..avN, hv.
-std::vector<std::string> VehicleNames(int num_avs);
+// av1..avN, hv: the names files and tables use (common/run_files.h).
+using run_files::VehicleNames;
 
 }  // namespace mixsim

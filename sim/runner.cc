@@ -52,12 +52,14 @@ RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugi
   info.controller_name = lc.plugin->descriptor().name;
   info.controller_version = lc.plugin->descriptor().version;
   info.plugin_file = std::filesystem::path(lc.plugin->path()).filename().string();
-  r.files["trajectory.csv"] = log.csv();
-  r.files["timing.csv"] = log.timing_csv();
-  if (world.output.write_plan) r.files["plan.csv"] = log.plan_csv();
-  r.files["metrics.json"] = MetricsJson(world, r.metrics);
-  r.files["manifest.json"] = ManifestJson(world, info);
-  if (world.plant.road.HasTrack()) r.files["track.csv"] = TrackCsv(Track(world.plant.road.track));
+  namespace rf = run_files;
+  r.files[rf::kTrajectoryCsv] = log.csv();
+  r.files[rf::kTimingCsv] = log.timing_csv();
+  if (world.output.write_plan) r.files[rf::kPlanCsv] = log.plan_csv();
+  r.files[rf::kMetricsJson] = MetricsJson(world, r.metrics);
+  if (world.plant.road.HasTrack()) r.files[rf::kTrackCsv] = TrackCsv(Track(world.plant.road.track));
+  r.manifest = MakeManifest(world, info);
+  r.files[rf::kManifestJson] = rf::ManifestToJson(r.manifest);
   return r;
 }
 

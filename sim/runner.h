@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_files.h"
 #include "models/driver_model.h"
 #include "sim/metrics.h"
 #include "sim/plugin_loader.h"
@@ -26,7 +27,10 @@ std::unique_ptr<DriverModel> MakeDriver(const WorldSpec& world);
 
 struct RunResult {
   RunMetrics metrics;
-  std::map<std::string, std::string> files;  // file name -> content
+  // File name -> content. Its manifest.json lists no files yet: that list is made over
+  // what is written, by OutputDirectory::Commit() with `manifest` set.
+  std::map<std::string, std::string> files;
+  run_files::Manifest manifest;
 };
 
 RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,

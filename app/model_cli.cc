@@ -1,0 +1,54 @@
+// The command-line side of `mixsim train` and `mixsim evaluate`; the commands
+// themselves are in app/model_commands.cc.
+#include "app/command.h"
+#include "app/model_commands.h"
+
+namespace mixsim {
+namespace {
+
+class TrainCli final : public CliCommand {
+ public:
+  CLI::App* Register(CLI::App* app) override {
+    CLI::App* cmd = app->add_subcommand("train", "Train the ARX+GP human-driver model on driving logs");
+    cmd->add_option("--runs", a_.runs, "Run CSVs (data/hitl/ format)")->required()->expected(1, -1);
+    cmd->add_option("--out", a_.out, "Model file to write (YAML)")->required();
+    cmd->add_option("--inducing", a_.inducing, "FITC inducing points")->capture_default_str()
+        ->check(CLI::Range(1, 10000));
+    cmd->add_option("--subsample", a_.subsample, "Keep every n-th residual pair")
+        ->capture_default_str()->check(CLI::Range(1, 1000));
+    cmd->add_option("--restarts", a_.restarts, "Hyperparameter optimiser restarts")
+        ->capture_default_str()->check(CLI::Range(1, 100));
+    cmd->add_option("--seed", a_.seed, "Seed for restarts and k-means")->capture_default_str();
+    cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
+    return cmd;
+  }
+  int Run() override { return TrainCommand(a_); }
+
+ private:
+  TrainArgs a_;
+};
+
+class EvaluateCli final : public CliCommand {
+ public:
+  CLI::App* Register(CLI::App* app) override {
+    CLI::App* cmd = app->add_subcommand("evaluate", "Score a driver model on driving logs");
+    cmd->add_option("--model", a_.model, "Model file (YAML)")->required();
+    cmd->add_option("--runs", a_.runs, "Run CSVs")->required()->expected(1, -1);
+    cmd->add_option("--json", a_.json, "Also write the scores as JSON");
+    cmd->add_flag("--leave-one-out", a_.leave_one_out,
+                  "Also retrain without each run and score it (slow: one training per run)");
+    cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
+    return cmd;
+  }
+  int Run() override { return EvaluateCommand(a_); }
+
+ private:
+  EvaluateArgs a_;
+};
+
+}  // namespace
+
+std::unique_ptr<CliCommand> MakeTrainCommand() { return std::make_unique<TrainCli>(); }
+std::unique_ptr<CliCommand> MakeEvaluateCommand() { return std::make_unique<EvaluateCli>(); }
+
+}  // namespace mixsim

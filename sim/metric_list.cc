@@ -1,0 +1,224 @@
+#include "sim/metric_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "common/format.h"
+#include "common/run_files.h"
+
+namespace mixsim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const std::vector<std::string>& StatNames() {
+  static const std::vector<std::string> n = {"mean", "max", "std", "p99"};
+  return n;
+}
+
+std::vector<double> One(double v) { return {v}; }
+std::vector<double> Count(std::int64_t v) { return {static_cast<double>(v)}; }
+
+Json Number(const MetricDef& d, double v) {
+  if (!std::isfinite(v)) return nullptr;  // JSON has no inf / nan
+  if (d.integer) return static_cast<std::int64_t>(v);
+  return v;
+}
+
+double NaN() { return std::numeric_limits<double>::quiet_NaN(); }
+
+std::vector<MetricDef> MakeBuiltin() {
+  std::vector<MetricDef> l;
+  auto add = [&](MetricDef d) -> MetricDef& { return l.emplace_back(std::move(d)); };
+  MetricDef d;
+
+  d = {};
+  d.key = "distance_m", d.label = "distance", d.unit = "m", d.shape = MetricShape::kPerVehicle;
+  d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return m.distance_m; };
+  d.paper = [](const PaperValues& p, const std::string& veh) {
+    const auto it = p.distance_m.find(veh);
+    return it == p.distance_m.end() ? NaN() : it->second;
+  };
+  add(d);
+
+  d = {};
+  d.key = "min_gap_av_hv_m", d.label = "min gap AV-HV", d.unit = "m";
+  d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return One(m.min_gap_av_hv_m); };
+  d.paper = [](const PaperValues& p, const std::string&) { return p.has_min_gap ? p.min_gap_av_hv_m : NaN(); };
+  add(d);
+
+  d = {};
+  d.key = "min_gap_av_av_m", d.label = "min gap AV-AV", d.unit = "m";
+  d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return One(m.min_gap_av_av_m); };
+  add(d);
+
+  d = {};
+  d.key = "min_gap_m", d.label = "min gap", d.unit = "m", d.shape = MetricShape::kPerPair;
+  d.in_table = false;
+  d.values = [](const RunMetrics& m) { return m.min_gap_m; };
+  add(d);
+
+  d = {};
+  d.key = "time_below_delta_s", d.label = "time below Δ", d.unit = "s", d.decimals = 1;
+  d.section = ReportSection::kSafety;
+  d.values = [](const RunMetrics& m) { return One(m.time_below_delta_s); };
+  add(d);
+
+  d = {};
+  d.key = "min_ttc_s", d.label = "min TTC", d.unit = "s", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kLowest, d.section = ReportSection::kSafety, d.non_finite_text = "never closing";
+  d.values = [](const RunMetrics& m) { return m.min_ttc_s; };
+  add(d);
+
+  d = {};
+  d.key = "max_decel_mps2", d.label = "max decel", d.unit = "m/s²", d.shape = MetricShape::kPerVehicle;
+  d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety;
+  d.values = [](const RunMetrics& m) { return m.max_decel_mps2; };
+  add(d);
+
+  d = {};
+  d.key = "max_jerk_mps3", d.label = "max jerk", d.unit = "m/s³", d.shape = MetricShape::kPerVehicle;
+  d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety, d.decimals = 1;
+  d.values = [](const RunMetrics& m) { return m.max_jerk_mps3; };
+  add(d);
+
+  d = {};
+  d.key = "collisions", d.label = "collisions", d.integer = true, d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return Count(m.collisions); };
+  add(d);
+
+  // The physics plant's road figures (no road to leave on the kinematic plant).
+  d = {};
+  d.key = "max_lateral_m", d.label = "max lateral", d.unit = "m", d.shape = MetricShape::kPerVehicle;
+  d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety, d.decimals = 3;
+  d.values = [](const RunMetrics& m) { return m.max_lateral_m; };
+  add(d);
+
+  d = {};
+  d.key = "off_road_s", d.label = "off road", d.unit = "s", d.decimals = 1, d.section = ReportSection::kSafety;
+  d.values = [](const RunMetrics& m) { return m.max_lateral_m.empty() ? std::vector<double>{} : One(m.off_road_s); };
+  add(d);
+
+  // Paper Table IV.
+  d = {};
+  d.key = "controller_time_s", d.label = "controller time", d.unit = "s", d.shape = MetricShape::kStats;
+  d.display_scale = 1e3, d.display_unit = "ms", d.decimals = 3, d.section = ReportSection::kTiming;
+  d.values = [](const RunMetrics& m) {
+    const TimingStats& t = m.controller_time;
+    return std::vector<double>{t.mean_s, t.max_s, t.std_s, t.p99_s};
+  };
+  add(d);
+
+  d = {};
+  d.key = "solver_failures", d.label = "solver failures", d.integer = true;
+  d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return Count(m.solver_failures); };
+  add(d);
+
+  d = {};
+  d.key = "fallback_steps", d.label = "fallback steps", d.integer = true;
+  d.values = [](const RunMetrics& m) { return Count(m.fallback_steps); };
+  add(d);
+
+  d = {};
+  d.key = "slack_max_m", d.label = "max slack", d.unit = "m", d.decimals = 3;
+  d.values = [](const RunMetrics& m) { return One(m.slack_max_m); };
+  add(d);
+
+  // In the table's title line rather than as rows.
+  d = {};
+  d.key = "steps", d.label = "steps", d.integer = true, d.in_table = false;
+  d.values = [](const RunMetrics& m) { return Count(m.steps); };
+  add(d);
+
+  d = {};
+  d.key = "sim_time_s", d.label = "simulated time", d.unit = "s", d.in_table = false;
+  d.values = [](const RunMetrics& m) { return One(m.sim_time_s); };
+  add(d);
+
+  d = {};
+  d.key = "wall_time_s", d.label = "wall time", d.unit = "s", d.in_table = false;
+  d.values = [](const RunMetrics& m) { return One(m.wall_time_s); };
+  add(d);
+  return l;
+}
+
+}  // namespace
+
+const std::vector<MetricDef>& BuiltinMetrics() {
+  static const std::vector<MetricDef> list = MakeBuiltin();
+  return list;
+}
+
+std::vector<std::string> MetricEntryNames(const MetricDef& d, const std::vector<std::string>& vehicles) {
+  switch (d.shape) {
+    case MetricShape::kScalar:
+      return {d.key};
+    case MetricShape::kPerVehicle:
+      return vehicles;
+    case MetricShape::kPerPair: {
+      std::vector<std::string> pairs;
+      for (size_t i = 1; i < vehicles.size(); ++i) pairs.push_back(vehicles[i - 1] + "_" + vehicles[i]);
+      return pairs;
+    }
+    case MetricShape::kStats:
+      return StatNames();
+  }
+  return {};
+}
+
+Json MetricsToJson(const WorldSpec& world, const RunMetrics& m, const std::vector<MetricDef>& metrics) {
+  const std::vector<std::string> vehicles = run_files::VehicleNames(world.NumAvs());
+  Json j = Json::object();
+  for (const MetricDef& d : metrics) {
+    const std::vector<double> v = d.values(m);
+    if (v.empty()) continue;
+    if (d.shape == MetricShape::kScalar) {
+      j[d.key] = Number(d, v[0]);
+      continue;
+    }
+    const std::vector<std::string> names = MetricEntryNames(d, vehicles);
+    Json o = Json::object();
+    for (size_t i = 0; i < v.size() && i < names.size(); ++i) o[names[i]] = Number(d, v[i]);
+    j[d.key] = std::move(o);
+  }
+  return j;
+}
+
+std::string FormatMetricValue(const MetricDef& d, double v) {
+  if (!std::isfinite(v)) return d.non_finite_text;
+  return FormatFixed(v * d.display_scale, d.integer ? 0 : d.decimals);
+}
+
+std::string MetricHeading(const MetricDef& d, const std::string& entry) {
+  const std::string& unit = d.display_unit.empty() ? d.unit : d.display_unit;
+  return d.label + (entry.empty() ? "" : " " + entry) + (unit.empty() ? "" : " [" + unit + "]");
+}
+
+std::vector<MetricColumn> MetricColumns(const MetricDef& d, const RunMetrics& m,
+                                        const std::vector<std::string>& vehicles) {
+  const std::vector<double> v = d.values(m);
+  if (v.empty()) return {};
+  std::vector<MetricColumn> cols;
+  if (d.shape == MetricShape::kScalar) {
+    cols.push_back({MetricHeading(d, ""), FormatMetricValue(d, v[0]), d.key});
+  } else if (d.summary == MetricSummary::kEach || d.shape == MetricShape::kStats) {
+    const std::vector<std::string> names = MetricEntryNames(d, vehicles);
+    for (size_t i = 0; i < v.size() && i < names.size(); ++i) {
+      cols.push_back({MetricHeading(d, names[i]), FormatMetricValue(d, v[i]), names[i]});
+    }
+  } else {
+    const bool lowest = d.summary == MetricSummary::kLowest;
+    const double worst = lowest ? *std::min_element(v.begin(), v.end()) : *std::max_element(v.begin(), v.end());
+    cols.push_back({MetricHeading(d, ""), FormatMetricValue(d, worst), ""});
+  }
+  return cols;
+}
+
+}  // namespace mixsim
