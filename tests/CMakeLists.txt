@@ -37,6 +37,11 @@ mixsim_add_test(plots_test SOURCES render/plots_test.cc LIBS mixsim_render)
 mixsim_add_test(render_cli_test SOURCES render/render_cli_test.cc LIBS mixsim_render LABELS osmesa)
 add_dependencies(render_cli_test mixsim)
 mixsim_add_test(metrics_test SOURCES sim/metrics_test.cc LIBS mixsim_sim)
+# Run files (helper A, issue 9).
+mixsim_add_test(run_files_test SOURCES common/run_files_test.cc LIBS mixsim_common)
+mixsim_add_test(output_test SOURCES sim/output_test.cc LIBS mixsim_sim)
+mixsim_add_test(metric_list_test SOURCES sim/metric_list_test.cc LIBS mixsim_sim mixsim_render)
+mixsim_add_test(run_log_test SOURCES render/run_log_test.cc LIBS mixsim_render)
 
 # The layering rule of README.md (common <- models <- controllers <- sim <- render <- app).
 add_test(NAME layer_check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})

@@ -193,9 +193,19 @@ TEST_F(Cli, SameWorldGivesByteIdenticalFiles) {
   const std::string w = World("w.yaml", kAccWorld);
   ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "a").string()).code, 0);
   ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + (dir_ / "b").string()).code, 0);
-  for (const char* f : {"trajectory.csv", "manifest.json"}) {
-    EXPECT_EQ(mixsim::testing::ReadFile(dir_ / "a" / f), mixsim::testing::ReadFile(dir_ / "b" / f)) << f;
-  }
+  EXPECT_EQ(mixsim::testing::ReadFile(dir_ / "a" / "trajectory.csv"),
+            mixsim::testing::ReadFile(dir_ / "b" / "trajectory.csv"));
+  // The manifests differ only in the hashes of the files holding wall-clock times.
+  auto without_clock = [&](const char* run) {
+    std::string m = mixsim::testing::ReadFile(dir_ / run / "manifest.json");
+    for (const char* f : {"\"metrics.json\"", "\"timing.csv\""}) {
+      const size_t at = m.find(f);
+      EXPECT_NE(at, std::string::npos) << f;
+      if (at != std::string::npos) m.erase(at, m.find('}', at) - at);
+    }
+    return m;
+  };
+  EXPECT_EQ(without_clock("a"), without_clock("b"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/run_files.h"
 #include "render/html_report.h"
 #include "render/png_image.h"
 
@@ -13,6 +14,14 @@ namespace mixsim::render {
 namespace {
 
 namespace fs = std::filesystem;
+
+void WriteManifest(const fs::path& dir) {
+  run_files::Manifest m;
+  m.world_name = "tiny";
+  m.delta_m = 10;
+  m.controller_name = "acc";
+  std::ofstream(dir / "manifest.json") << run_files::ManifestToJson(m);
+}
 
 void WriteRun(const fs::path& dir) {
   fs::create_directories(dir);
@@ -22,8 +31,7 @@ void WriteRun(const fs::path& dir) {
   for (int k = 0; k <= 10; ++k) {
     t << 0.1 * k << ",10," << 10 + k << ",10,0.5," << k << ",10,0," << 10 << (k < 10 ? ",optimal,3,0,0\n" : ",,,,\n");
   }
-  std::ofstream(dir / "manifest.json") << "{\n  \"world_name\": \"tiny\",\n  \"delta_m\": 10,\n"
-                                       << "  \"controller\": {\"name\": \"acc\"}\n}\n";
+  WriteManifest(dir);
 }
 
 TEST(Plots, RunDirectoryGetsFourFiguresOfTheRequestedSize) {
@@ -46,22 +54,15 @@ TEST(Plots, PhysicsRunAlsoGetsItsLowLevel) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream t(dir / "trajectory.csv");
-  t << "t_s,v_ref_mps,av1_p_m,av1_v_mps,av1_a_mps2,hv_p_m,hv_v_mps,hv_a_mps2,gap_av1_hv_m,solver_status,"
-       "solver_iterations,fallback,slack_max_m";
-  for (const char* v : {"av1", "hv"}) {
-    for (const char* c : {"a_cmd_mps2", "a_achieved_mps2", "throttle", "brake", "gear", "engine_rpm", "lateral_m",
-                          "steer_rad", "ride_height_m", "wheels_in_contact"}) {
-      t << ',' << v << '_' << c;
-    }
-  }
-  t << '\n';
+  t << run_files::CsvLine(run_files::TrajectoryColumns({"av1", "hv"}, true));
   for (int k = 0; k <= 10; ++k) {
-    t << 0.1 * k << ",10," << 10 + k << ",10,0.5," << k << ",10,0,10" << (k < 10 ? ",optimal,3,0,0" : ",,,,");
-    for (int v = 0; v < 2; ++v) t << ",0.5,0.4,0.2,0,1,1500," << 0.01 * k << ",0.001,0.5,4";
+    t << 0.1 * k << ",10," << 10 + k << ",10" << (k < 10 ? ",0.4,0.5," : ",,,") << k << ",10"
+      << (k < 10 ? ",0,0" : ",,") << ",10" << (k < 10 ? ",optimal,3,0,0" : ",,,,");
+    for (int v = 0; v < 2; ++v) t << ",0.2,0,1,1500," << 0.01 * k << ",0.001,0.5,4";
     t << '\n';
   }
   t.close();
-  std::ofstream(dir / "manifest.json") << "{\n  \"world_name\": \"tiny\",\n  \"delta_m\": 10\n}\n";
+  WriteManifest(dir);
   const std::vector<std::string> files = WritePlots(dir.string(), (dir / "plots").string());
   ASSERT_EQ(files.size(), 7u);
   EXPECT_EQ(fs::path(files[5]).filename(), "low_level.png");

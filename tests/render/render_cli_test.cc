@@ -55,6 +55,10 @@ TEST_F(RenderCli, VideoDoesNotChangeTheLogs) {
   EXPECT_FALSE(Read(dir_ / "plain" / "trajectory.csv").empty());
   EXPECT_GT(fs::file_size(dir_ / "video" / "clip.mp4"), 0u);
   EXPECT_FALSE(fs::exists(dir_ / "plain" / "clip.mp4"));
+  // The clip, rendered after the run, is in the manifest with the rest.
+  const std::string manifest = Read(dir_ / "video" / "manifest.json");
+  EXPECT_NE(manifest.find("\"name\": \"clip.mp4\""), std::string::npos) << manifest;
+  EXPECT_EQ(Read(dir_ / "plain" / "manifest.json").find("clip.mp4"), std::string::npos);
 }
 
 TEST_F(RenderCli, RenderAndPlotAnExistingRun) {
@@ -88,7 +92,7 @@ TEST_F(RenderCli, RenderFollowsATrackAndRejectsABadOne) {
   std::ofstream(dir_ / "run" / "track.csv") << "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n0,0,0,0,0,3.75\n1,1,0,0\n";
   const Result bad = Mixsim("render " + run + " --video " + (dir_ / "bad.mp4").string() + " --size 160x96");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_EQ(bad.out, "track.csv:3: expected 6 fields, got 4\n");
+  EXPECT_EQ(bad.out, "track.csv:3:8: expected 6 fields, got 4\n");
   EXPECT_FALSE(fs::exists(dir_ / "bad.mp4"));
 }
 

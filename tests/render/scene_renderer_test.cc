@@ -110,7 +110,7 @@ TEST(TrackCsv, RunLogReadsTrackAndLateralOffsets) {
   EXPECT_NEAR(f.lateral_m[0], -1.6, 1e-12);
 }
 
-TEST(TrackCsv, MalformedLinesNameFileAndLine) {
+TEST(TrackCsv, MalformedFieldsNameFileLineAndColumn) {
   const std::string h = "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n", ok = "0,0,0,0,0,3.5\n";
   auto error = [](const std::string& text) {
     try {
@@ -120,14 +120,15 @@ TEST(TrackCsv, MalformedLinesNameFileAndLine) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error(h + ok + "1,1,0,0,0\n"), "track.csv:3: expected 6 fields, got 5");
-  EXPECT_EQ(error(h + ok + "1,1,zero,0,0,3.5\n"), "track.csv:3: expected a number, got 'zero'");
-  EXPECT_EQ(error(h + ok + "1,1,,0,0,3.5\n"), "track.csv:3: expected a number, got ''");
-  EXPECT_EQ(error(h + ok + "1,1,0,0,0,3.5\n1,2,0,0,0,3.5\n"), "track.csv:4: expected s_m to increase, got 1 after 1");
-  EXPECT_EQ(error(h + "0,0,0,0,0,0\n"), "track.csv:2: expected half_width_m > 0, got 0");
+  EXPECT_EQ(error(h + ok + "1,1,0,0,0\n"), "track.csv:3:10: expected 6 fields, got 5");
+  EXPECT_EQ(error(h + ok + "1,1,zero,0,0,3.5\n"), "track.csv:3:5: y_m: expected a finite number, got 'zero'");
+  EXPECT_EQ(error(h + ok + "1,1,,0,0,3.5\n"), "track.csv:3:5: y_m: expected a finite number, got ''");
+  EXPECT_EQ(error(h + ok + "1,1,0,0,0,3.5\n1,2,0,0,0,3.5\n"),
+            "track.csv:4:1: s_m: expected an increasing value, got 1 after 1");
+  EXPECT_EQ(error(h + "0,0,0,0,0,0\n"), "track.csv:2:11: half_width_m: expected a number > 0, got 0");
   EXPECT_EQ(error(h + ok), "track.csv: expected at least 2 samples, got 1");
   EXPECT_EQ(error("s,x,y,z,heading,half_width\n" + ok),
-            "track.csv:1: expected the header 's_m,x_m,y_m,z_m,heading_rad,half_width_m', got 's,x,y,z,heading,half_width'");
+            "track.csv:1:1: expected the header 's_m,x_m,y_m,z_m,heading_rad,half_width_m', got 's,x,y,z,heading,half_width'");
   std::map<std::string, std::string> files = {{"trajectory.csv", "t_s,v_ref_mps,hv_p_m,hv_v_mps\n0,10,5,10\n"},
                                               {"track.csv", h + ok + "1,1,0,0,0\n"}};
   EXPECT_THROW(ParseRunLog(files), std::runtime_error);

@@ -11,6 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "common/run_files.h"
+
 #include "sim/runner.h"
 #include "sim/world_loader.h"
 
@@ -36,9 +40,12 @@ std::vector<ComparisonEntry> Compare(const std::string& world_name) {
   for (const char* c : {"nominal_mpc", "gp_mpc"}) {
     out.push_back({c, RunWorld(w.WithController(c), kPlugins).metrics});
   }
-  const std::string json = ComparisonJson(w, out);
-  EXPECT_NE(json.find("\"nominal_mpc\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"time_ratio\": {\"nominal_mpc\": 1, \"gp_mpc\": "), std::string::npos) << json;
+  const nlohmann::ordered_json json = nlohmann::ordered_json::parse(ComparisonJson(w, out));
+  EXPECT_EQ(json.at("nominal_mpc").at("distance_m").at("av1").get<double>(), out[0].metrics.distance_m[0]);
+  EXPECT_EQ(json.at("time_ratio").at("nominal_mpc").get<double>(), 1.0);
+  EXPECT_EQ(json.at("time_ratio").at("gp_mpc").get<double>(),
+            out[1].metrics.controller_time.mean_s / out[0].metrics.controller_time.mean_s);
+  EXPECT_EQ(run_files::ComparisonControllers(json.dump()), (std::vector<std::string>{"nominal_mpc", "gp_mpc"}));
   return out;
 }
 
