@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/format.h"
 #include "render/hud_font.h"
 #include "render/road_mesh.h"
 #include "render/scene_mesh.h"
@@ -112,10 +113,10 @@ GLuint Compile(const char* vs, const char* fs) {
   return p;
 }
 
-std::string Fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
+// A HUD figure: FormatFixed, right-aligned in `width` characters.
+std::string HudNumber(double v, int decimals, size_t width = 0) {
+  const std::string s = FormatFixed(v, decimals);
+  return s.size() < width ? std::string(width - s.size(), ' ') + s : s;
 }
 
 }  // namespace
@@ -327,18 +328,18 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
   }
   std::vector<std::pair<std::string, Rgba>> lines;
   const Rgba text{1, 1, 1, 1}, warn{1.0f, 0.45f, 0.4f, 1};
-  lines.push_back({"t = " + Fmt("%.1f", f.t_s) + " s", text});
+  lines.push_back({"t = " + HudNumber(f.t_s, 1) + " s", text});
   for (size_t v = 0; v < n; ++v) {
-    lines.push_back({f.vehicles[v] + "  " + Fmt("%5.2f", f.v_mps[v]) + " m/s", v + 1 == n ? Rgba{1, 0.75f, 0.45f, 1}
+    lines.push_back({f.vehicles[v] + "  " + HudNumber(f.v_mps[v], 2, 5) + " m/s", v + 1 == n ? Rgba{1, 0.75f, 0.45f, 1}
                                                                                        : Rgba{0.7f, 0.85f, 1, 1}});
   }
   for (size_t i = 0; i < f.gap_m.size() && i + 1 < n; ++i) {
     const bool below = f.delta_m > 0 && f.gap_m[i] < f.delta_m;
-    lines.push_back({"gap " + f.vehicles[i] + "-" + f.vehicles[i + 1] + "  " + Fmt("%5.2f", f.gap_m[i]) + " m",
+    lines.push_back({"gap " + f.vehicles[i] + "-" + f.vehicles[i + 1] + "  " + HudNumber(f.gap_m[i], 2, 5) + " m",
                      below ? warn : text});
   }
   lines.push_back({(f.controller.empty() ? std::string("controller") : f.controller) + "  solve " +
-                       (std::isnan(f.controller_time_s) ? std::string("-") : Fmt("%.2f", 1e3 * f.controller_time_s)) +
+                       (std::isnan(f.controller_time_s) ? std::string("-") : HudNumber(1e3 * f.controller_time_s, 2)) +
                        " ms",
                    text});
   float panel_w = 0;
@@ -348,7 +349,7 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
     g.Text(font, lines[i].first, pad, pad + font.pixel_height() * 0.8f + lh * static_cast<float>(i), lines[i].second);
   }
   // Legend, bottom right.
-  const std::string legend = f.delta_m > 0 ? "Δ = " + Fmt("%.0f", f.delta_m) + " m   HV prediction ±2σ" : "HV prediction ±2σ";
+  const std::string legend = f.delta_m > 0 ? "Δ = " + HudNumber(f.delta_m, 0) + " m   HV prediction ±2σ" : "HV prediction ±2σ";
   const float lw = font.Width(legend);
   g.Rect(w - lw - 2.5f * pad, h - lh - pad, w - 0.5f * pad, h - 0.5f * pad, {0, 0, 0, 0.5f});
   g.Rect(w - lw - 2.1f * pad, h - lh * 0.85f - 0.5f * pad, w - lw - 1.4f * pad, h - 0.9f * pad,
