@@ -25,11 +25,14 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
+RunLog ParseRunLog(const std::map<std::string, std::string>& files, const std::string& dir) {
+  const auto source = [&](const char* name) {
+    return dir.empty() ? std::string(name) : (std::filesystem::path(dir) / name).string();
+  };
   RunLog log;
   const auto traj = files.find(rf::kTrajectoryCsv);
   if (traj == files.end()) throw ConfigError(std::string(rf::kTrajectoryCsv) + ": missing from the run");
-  const CsvTable t = CsvTable::Parse(traj->second, rf::kTrajectoryCsv);
+  const CsvTable t = CsvTable::Parse(traj->second, source(rf::kTrajectoryCsv));
   const std::string expected = "t_s, v_ref_mps and <veh>_p_m, <veh>_v_mps per vehicle";
   log.columns = t.header();
   const int t_col = t.Require(col::kTime, expected);
@@ -55,7 +58,7 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
     lat_col.push_back(t.Find(rf::VehicleColumn(veh, col::kLateral)));
   }
   const bool any_lateral = std::any_of(lat_col.begin(), lat_col.end(), [](int c) { return c >= 0; });
-  if (t.num_rows() == 0) throw ConfigError(SourceMark{rf::kTrajectoryCsv, 2, 1}, "", "expected rows, got none");
+  if (t.num_rows() == 0) throw ConfigError(SourceMark{source(rf::kTrajectoryCsv), 2, 1}, "", "expected rows, got none");
   for (size_t i = 0; i < t.num_rows(); ++i) {
     const bool last = i + 1 == t.num_rows();
     LogRow r;
@@ -84,7 +87,7 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
   log.plans.assign(log.rows.size(), {});
   log.controller_time_s.assign(log.rows.size(), kNaN);
   if (const auto plan = files.find(rf::kPlanCsv); plan != files.end()) {
-    const CsvTable pl = rf::ReadCsvWithHeader(plan->second, rf::kPlanCsv, rf::PlanColumns());
+    const CsvTable pl = rf::ReadCsvWithHeader(plan->second, source(rf::kPlanCsv), rf::PlanColumns());
     for (size_t i = 0; i < pl.num_rows(); ++i) {
       const long k = row_of(pl.Number(i, 0));
       const auto v = std::find(log.vehicles.begin(), log.vehicles.end(), pl.Text(i, 1));
@@ -97,24 +100,24 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files) {
     }
   }
   if (const auto timing = files.find(rf::kTimingCsv); timing != files.end()) {
-    const CsvTable tl = rf::ReadCsvWithHeader(timing->second, rf::kTimingCsv, rf::TimingColumns());
+    const CsvTable tl = rf::ReadCsvWithHeader(timing->second, source(rf::kTimingCsv), rf::TimingColumns());
     for (size_t i = 0; i < tl.num_rows(); ++i) {
       const long k = row_of(tl.Number(i, 0));
       if (k >= 0) log.controller_time_s[k] = tl.Number(i, 1);
     }
   }
   if (const auto m = files.find(rf::kManifestJson); m != files.end()) {
-    const rf::Manifest manifest = rf::ParseManifest(m->second);
+    const rf::Manifest manifest = rf::ParseManifest(m->second, source(rf::kManifestJson));
     log.controller = manifest.controller_name;
     log.world_name = manifest.world_name;
     log.delta_m = manifest.delta_m;
   }
-  if (const auto tr = files.find(rf::kTrackCsv); tr != files.end()) log.track = ParseTrackCsv(tr->second);
+  if (const auto tr = files.find(rf::kTrackCsv); tr != files.end()) log.track = ParseTrackCsv(tr->second, source(rf::kTrackCsv));
   return log;
 }
 
-std::vector<TrackSample> ParseTrackCsv(const std::string& text) {
-  const CsvTable t = rf::ReadCsvWithHeader(text, rf::kTrackCsv, rf::TrackColumns());
+std::vector<TrackSample> ParseTrackCsv(const std::string& text, const std::string& source) {
+  const CsvTable t = rf::ReadCsvWithHeader(text, source, rf::TrackColumns());
   std::vector<TrackSample> track;
   for (size_t i = 0; i < t.num_rows(); ++i) {
     double v[6];
@@ -130,7 +133,7 @@ std::vector<TrackSample> ParseTrackCsv(const std::string& text) {
     track.push_back(s);
   }
   if (track.size() < 2) {
-    throw ConfigError(SourceMark{rf::kTrackCsv, 0, 0}, "",
+    throw ConfigError(SourceMark{source, 0, 0}, "",
                       "expected at least 2 samples, got " + std::to_string(track.size()));
   }
   return track;
@@ -149,7 +152,7 @@ RunLog LoadRunLog(const std::string& run_dir) {
   if (!files.count(rf::kTrajectoryCsv)) {
     throw ConfigError(run_dir + ": not a run directory (no " + rf::kTrajectoryCsv + ")");
   }
-  return ParseRunLog(files);
+  return ParseRunLog(files, run_dir);
 }
 
 FrameState FrameAt(const RunLog& log, double t_s) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_files.h"
 #include "render/track.h"
 
 namespace mixsim::render {
@@ -59,12 +60,13 @@ struct FrameState {
 // `files` maps file name to content, as RunResult::files does. Throws ConfigError
 // "file:line:col: ..." on a malformed file (a missing column, an empty or non-numeric
 // field; only the final row's accelerations may be empty, and read as NaN).
-RunLog ParseRunLog(const std::map<std::string, std::string>& files);
+// `dir`, when given, prefixes the file names in messages ("run/trajectory.csv:2:8: ...").
+RunLog ParseRunLog(const std::map<std::string, std::string>& files, const std::string& dir = "");
 RunLog LoadRunLog(const std::string& run_dir);
 // track.csv alone (`text` is its content): header s_m,x_m,y_m,z_m,heading_rad,half_width_m,
 // then two rows or more with s strictly increasing. Throws ConfigError
 // "track.csv:LINE:COL: ..." on the first malformed field.
-std::vector<TrackSample> ParseTrackCsv(const std::string& text);
+std::vector<TrackSample> ParseTrackCsv(const std::string& text, const std::string& source = run_files::kTrackCsv);
 
 FrameState FrameAt(const RunLog& log, double t_s);
 

@@ -92,7 +92,7 @@ TEST_F(RenderCli, RenderFollowsATrackAndRejectsABadOne) {
   std::ofstream(dir_ / "run" / "track.csv") << "s_m,x_m,y_m,z_m,heading_rad,half_width_m\n0,0,0,0,0,3.75\n1,1,0,0\n";
   const Result bad = Mixsim("render " + run + " --video " + (dir_ / "bad.mp4").string() + " --size 160x96");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_EQ(bad.out, "track.csv:3:8: expected 6 fields, got 4\n");
+  EXPECT_EQ(bad.out, (dir_ / "run" / "track.csv").string() + ":3:8: expected 6 fields, got 4\n");
   EXPECT_FALSE(fs::exists(dir_ / "bad.mp4"));
 }
 
@@ -124,6 +124,26 @@ TEST_F(RenderCli, CompareWritesASelfContainedReport) {
   EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
   EXPECT_EQ(html.find("src=\"plots/"), std::string::npos);  // nothing outside the page
   EXPECT_TRUE(fs::exists(dir_ / "cmp" / "plots" / "speeds.png"));
+  // Each controller's run is a run directory like `mixsim run`'s, manifest included.
+  const std::string manifest = Read(dir_ / "cmp" / "acc" / "manifest.json");
+  EXPECT_NE(manifest.find("\"name\": \"trajectory.csv\""), std::string::npos) << manifest;
+  EXPECT_EQ(Read(dir_ / "cmp" / "acc" / "trajectory.csv"), [&] {
+    EXPECT_EQ(Mixsim("run " + world_ + " --quiet --out " + (dir_ / "run").string()).code, 0);
+    return Read(dir_ / "run" / "trajectory.csv");
+  }());
+}
+
+TEST_F(RenderCli, MalformedRunFilesAreBadInputWithTheirPosition) {
+  const std::string run = (dir_ / "run").string();
+  ASSERT_EQ(Mixsim("run " + world_ + " --quiet --out " + run).code, 0);
+  std::string traj = Read(dir_ / "run" / "trajectory.csv");
+  const size_t row2 = traj.find('\n') + 1;
+  traj.replace(row2, traj.find(',', row2) - row2, "");  // t_s of the first row left empty
+  std::ofstream(dir_ / "run" / "trajectory.csv") << traj;
+  const Result r = Mixsim("render " + run + " --video " + (dir_ / "x.mp4").string() + " --size 160x96");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, run + "/trajectory.csv:2:1: t_s: expected a finite number, got ''\n");
+  EXPECT_FALSE(fs::exists(dir_ / "x.mp4"));
 }
 
 }  // namespace
