@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run_files.h"
 #include "models/driver_factory.h"
 #include "sim/metrics.h"
 #include "sim/plant.h"
@@ -30,7 +31,10 @@ std::unique_ptr<Plant> MakePlant(const WorldSpec& world);
 
 struct RunResult {
   RunMetrics metrics;
-  std::map<std::string, std::string> files;  // file name -> content
+  // File name -> content. Its manifest.json lists no files yet: that list is made over
+  // what is written, by OutputDirectory::Commit() with `manifest` set.
+  std::map<std::string, std::string> files;
+  run_files::Manifest manifest;
 };
 
 RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugin_dirs,
