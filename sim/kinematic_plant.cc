@@ -34,6 +34,7 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
   const double hv_v_next = hv.v_end_mps;
   for (int i = 0; i < n; ++i) {
     double a = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
+    applied->av_a_mps2[i] = a;  // the command; a car at rest cannot brake further
     double v_next = s->av_v_mps[i] + T * a;  // (9a)
     if (v_next < 0.0) {
       v_next = 0.0;
@@ -42,7 +43,6 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
     s->av_p_m[i] += T * s->av_v_mps[i];  // (9b)
     s->av_v_mps[i] = v_next;
     s->av_a_mps2[i] = a;
-    applied->av_a_mps2[i] = a;
   }
   s->hv_p_m += T * s->hv_v_mps;  // (10b)
   s->hv_a_mps2 = (hv_v_next - s->hv_v_mps) / T;

@@ -49,13 +49,9 @@ void TrajectoryLogger::Row(const SimState& s, const StepRecord* rec, const SimSt
     o += FormatShortest(hv ? next->hv_a_mps2 : next->av_a_mps2[i]);
     o += ',';
     // Commanded over the same interval: the AV's command as the plant applied it
-    // (saturated); the HV's the driver's desired acceleration, which a physics plant
-    // reports in its telemetry and which the kinematic plant realises exactly.
-    if (!hv) {
-      o += FormatShortest(rec->command.av_a_mps2[i]);
-    } else {
-      o += FormatShortest(next->telemetry.empty() ? next->hv_a_mps2 : next->telemetry[n].a_cmd_mps2);
-    }
+    // (saturated to the limits; on the kinematic plant it differs from the realised
+    // value only where a car stops at 0 m/s), the HV's the driver's desired acceleration.
+    o += FormatShortest(hv ? rec->hv_a_cmd_mps2 : rec->command.av_a_mps2[i]);
   }
   for (double g : Gaps(s)) o += ',' + FormatShortest(g);
   if (rec) {

@@ -62,7 +62,8 @@ struct StepRecord {
   double t_s = 0.0;
   double v_ref_mps = 0.0;        // reference at t_k
   Command command;               // as applied by the plant (after saturation)
-  double hv_a_mps2 = 0.0;        // the HV's acceleration over [t_k, t_{k+1}]
+  double hv_a_mps2 = 0.0;        // the HV's realised acceleration over [t_k, t_{k+1}]
+  double hv_a_cmd_mps2 = 0.0;    // the HV driver's desired acceleration over the same interval
   Diagnostics diagnostics;
   double controller_time_s = 0.0;  // wall clock of Controller::Step()
 };

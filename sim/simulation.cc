@@ -67,6 +67,7 @@ const StepRecord& Simulation::Step() {
   const DesiredMotion hv = driver_->Step(Perceive(), &state_.driver);
   plant_->Advance(cmd_, hv, &state_, &record_.command);
   record_.hv_a_mps2 = state_.hv_a_mps2;
+  record_.hv_a_cmd_mps2 = hv.a_mps2;
   return record_;
 }
 

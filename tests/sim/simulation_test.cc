@@ -60,7 +60,8 @@ TEST(KinematicPlant, AvsFollowEquationNine) {
   EXPECT_NEAR(sim.state().t_s, 3.0, 1e-12);
 }
 
-// Speeds never go below zero, and the logged acceleration is the realised one.
+// Speeds never go below zero: the state holds the realised acceleration, `applied` the
+// saturated command (trajectory.csv's *_a_mps2 and *_a_cmd_mps2).
 TEST(KinematicPlant, BrakingStopsAtZero) {
   const WorldSpec w = ParseWorld(kTwoAvs, "w.yaml", ".");
   KinematicPlant plant(w);
@@ -71,7 +72,8 @@ TEST(KinematicPlant, BrakingStopsAtZero) {
   plant.Advance(cmd, hv, &s, &applied);
   EXPECT_DOUBLE_EQ(s.av_v_mps[0], 0.6);
   EXPECT_DOUBLE_EQ(s.av_v_mps[1], 0.0);
-  EXPECT_DOUBLE_EQ(applied.av_a_mps2[1], 0.0);
+  EXPECT_DOUBLE_EQ(applied.av_a_mps2[1], -4.0);
+  EXPECT_DOUBLE_EQ(s.av_a_mps2[1], 0.0);
   cmd.av_a_mps2 = {-9.0, 0.0};  // beyond a_min: saturated, then stopped at 0
   plant.Advance(cmd, hv, &s, &applied);
   EXPECT_DOUBLE_EQ(applied.av_a_mps2[0], -4.0);
