@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "common/csv.h"
 #include "common/error.h"
 #include "common/format.h"
 
@@ -36,23 +34,6 @@ constexpr std::array<Column, 11> kColumns = {{
 std::string BaseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-struct Field {
-  std::string_view text;
-  int col = 0;  // 1-based
-};
-
-std::vector<Field> SplitLine(std::string_view line) {
-  std::vector<Field> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::size_t end = comma == std::string_view::npos ? line.size() : comma;
-    out.push_back({line.substr(start, end - start), static_cast<int>(start) + 1});
-    if (comma == std::string_view::npos) return out;
-    start = comma + 1;
-  }
 }
 
 // One count per kind of defect and column, so a bad file yields a few lines, not thousands.
@@ -110,88 +91,38 @@ std::vector<double> HitlRun::HvSpeed() const {
 }
 
 HitlRun LoadHitlRun(const std::string& path, const HitlLoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the run file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseHitlRun(text.str(), path, options);
+  return ParseHitlRun(CsvTable::Read(path), options);
 }
 
 HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
                      const HitlLoadOptions& options) {
-  HitlRun run;
-  run.name = BaseName(source);
-  std::vector<HitlRow> rows;
+  return ParseHitlRun(CsvTable::Parse(std::string(csv), source), options);
+}
 
-  // Column index of each kColumns entry, or -1; filled from the header.
+HitlRun ParseHitlRun(const CsvTable& csv, const HitlLoadOptions& options) {
+  HitlRun run;
+  run.name = BaseName(csv.source());
+  // Column index of each kColumns entry; other columns are reported and ignored.
   std::array<int, kColumns.size()> index;
-  index.fill(-1);
-  std::size_t num_fields = 0;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < csv.size()) {
-    std::size_t eol = csv.find('\n', pos);
-    if (eol == std::string_view::npos) eol = csv.size();
-    std::string_view line = csv.substr(pos, eol - pos);
-    pos = eol + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty()) continue;
-    const std::vector<Field> fields = SplitLine(line);
-    if (num_fields == 0) {  // the header
-      num_fields = fields.size();
-      for (std::size_t f = 0; f < fields.size(); ++f) {
-        const auto it = std::find_if(kColumns.begin(), kColumns.end(),
-                                     [&](const Column& c) { return fields[f].text == c.name; });
-        if (it == kColumns.end()) {
-          run.warnings.push_back(run.name + ":" + std::to_string(line_no) + ":" +
-                                 std::to_string(fields[f].col) + ": unknown column '" +
-                                 std::string(fields[f].text) + "' ignored");
-          continue;
-        }
-        int& slot = index[it - kColumns.begin()];
-        if (slot >= 0) {
-          throw ConfigError(SourceMark{source, line_no, fields[f].col}, it->name,
-                            "duplicate column");
-        }
-        slot = static_cast<int>(f);
-      }
-      for (std::size_t c = 0; c < kColumns.size(); ++c) {
-        if (index[c] < 0) {
-          std::string all;
-          for (const Column& k : kColumns) all.append(all.empty() ? "" : ",").append(k.name);
-          throw ConfigError(SourceMark{source, line_no, 1}, "",
-                            std::string("missing column '") + kColumns[c].name +
-                                "'; a run file has the header " + all);
-        }
-      }
-      continue;
+  std::string header;
+  for (const Column& k : kColumns) header.append(header.empty() ? "" : ",").append(k.name);
+  for (std::size_t c = 0; c < kColumns.size(); ++c) index[c] = csv.Require(kColumns[c].name, header);
+  for (std::size_t f = 0; f < csv.num_columns(); ++f) {
+    const std::string& name = csv.header()[f];
+    const bool known = std::any_of(kColumns.begin(), kColumns.end(),
+                                   [&](const Column& c) { return name == c.name; });
+    if (!known) {
+      const SourceMark m = csv.Mark(CsvTable::kHeader, static_cast<int>(f));
+      run.warnings.push_back(run.name + ":" + std::to_string(m.line) + ":" + std::to_string(m.col) +
+                             ": unknown column '" + name + "' ignored");
     }
-    if (fields.size() != num_fields) {
-      const int col =
-          fields.size() < num_fields ? static_cast<int>(line.size()) + 1 : fields[num_fields].col;
-      throw ConfigError(SourceMark{source, line_no, col}, "",
-                        "expected " + std::to_string(num_fields) + " comma-separated fields, got " +
-                            std::to_string(fields.size()));
-    }
-    HitlRow row;
-    for (std::size_t c = 0; c < kColumns.size(); ++c) {
-      const Field& f = fields[index[c]];
-      double v = 0.0;
-      const char* first = f.text.data();
-      const char* last = first + f.text.size();
-      const auto [ptr, ec] = std::from_chars(first, last, v);
-      if (f.text.empty() || ec != std::errc() || ptr != last || !std::isfinite(v)) {
-        throw ConfigError(SourceMark{source, line_no, f.col}, kColumns[c].name,
-                          "expected a finite number, got '" + std::string(f.text) + "'");
-      }
-      row.*kColumns[c].field = v;
-    }
-    rows.push_back(row);
   }
-  if (num_fields == 0) throw ConfigError(SourceMark{source, 0, 0}, "", "the file is empty");
+  std::vector<HitlRow> rows(csv.num_rows());
+  for (std::size_t r = 0; r < csv.num_rows(); ++r) {
+    for (std::size_t c = 0; c < kColumns.size(); ++c) rows[r].*kColumns[c].field = csv.Number(r, index[c]);
+  }
   if (rows.size() < 2) {
-    throw ConfigError(SourceMark{source, line_no, 1}, "",
+    throw ConfigError(SourceMark{csv.source(), rows.empty() ? 1 : csv.Line(rows.size() - 1), 1}, "",
                       "expected at least 2 data rows, got " + std::to_string(rows.size()));
   }
   run.rows_in_file = static_cast<int>(rows.size());

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/csv.h"
 #include "models/arx.h"
 
 namespace mixsim {
@@ -73,6 +74,8 @@ HitlRun LoadHitlRun(const std::string& path, const HitlLoadOptions& options = {}
 // The same on text already in memory; `source` names it in errors and warnings.
 HitlRun ParseHitlRun(std::string_view csv, const std::string& source,
                      const HitlLoadOptions& options = {});
+// The same on a table read by common/csv.h (its one rule for BOM, blanks and numbers).
+HitlRun ParseHitlRun(const CsvTable& csv, const HitlLoadOptions& options = {});
 
 // (2) from zero history: out[k] = f(out[k-1..k-4], u[k-1..k-4]), values before 0 are 0.
 std::vector<double> ArxOpenLoop(const ArxCoefficients& arx, std::span<const double> u);

@@ -103,16 +103,16 @@ TEST(LoadHitlRun, MissingFile) { EXPECT_THROW(LoadHitlRun("/nonexistent/run.csv"
 
 TEST(ParseHitlRun, RejectsMissingColumnsAndNonNumbers) {
   EXPECT_EQ(Error("t_s,av1_v_mps\n0,1\n"),
-            "r.csv:1:1: missing column 'av1_a_mps2'; a run file has the header t_s,av1_v_mps,"
+            "r.csv:1:1: missing column 'av1_a_mps2'; expected a header with t_s,av1_v_mps,"
             "av1_a_mps2,av1_p_m,av2_v_mps,av2_a_mps2,av2_p_m,hv_v_mps,hv_a_mps2,hv_p_m,hv_pedal");
   EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,10,0,0,0,0.5\n0.1,0,0,0,0,x1,10,0,0,0,0.5\n"),
             "r.csv:3:13: av2_a_mps2: expected a finite number, got 'x1'");
   EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,10,0,0,0,0.5\n0.1,0,0,0,0,0,10,0,0,0\n"),
-            "r.csv:3:23: expected 11 comma-separated fields, got 10");
+            "r.csv:3:23: expected 11 fields, got 10");
   EXPECT_EQ(Error(std::string(kHeader) + "0,0,0,0,0,0,10,0,0,0,nan\n"),
             "r.csv:2:22: hv_pedal: expected a finite number, got 'nan'");
-  EXPECT_EQ(Error("t_s,t_s\n"), "r.csv:1:5: t_s: duplicate column");
-  EXPECT_EQ(Error(""), "r.csv: the file is empty");
+  EXPECT_EQ(Error("t_s,t_s\n"), "r.csv:1:5: duplicate column 't_s'");
+  EXPECT_EQ(Error(""), "r.csv:1:1: expected a header line, got an empty file");
 }
 
 TEST(ParseHitlRun, AcceptsAnyColumnOrderAndWarnsOfOddSteps) {
