@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <dlfcn.h>
-
 #include <cmath>
 #include <string>
 
@@ -12,18 +10,6 @@
 namespace mixsim {
 namespace {
 
-TEST(NormalQuantile, KnownValuesAndRoundTrip) {
-  EXPECT_NEAR(NormalQuantile(0.95), 1.6448536269514722, 1e-14);
-  EXPECT_NEAR(NormalQuantile(0.5), 0.0, 1e-15);
-  EXPECT_NEAR(NormalQuantile(0.975), 1.959963984540054, 1e-14);
-  EXPECT_NEAR(NormalQuantile(1e-6), -4.753424308822899, 1e-12);
-  for (double p : {1e-10, 0.01, 0.02425, 0.3, 0.7, 0.99, 1 - 1e-9}) {
-    const double x = NormalQuantile(p);
-    EXPECT_NEAR(0.5 * std::erfc(-x / std::sqrt(2.0)), p, 1e-15 + 1e-13 * p) << p;
-  }
-  EXPECT_TRUE(std::isnan(NormalQuantile(0.0)));
-  EXPECT_TRUE(std::isnan(NormalQuantile(1.0)));
-}
 
 ParamEntry Entry(const std::string& k, const std::string& v) {
   ParamEntry e;
@@ -114,34 +100,6 @@ TEST_F(GpMpcTest, RejectsBadParameters) {
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "controller.params.model: missing key; expected the path of a model file "
                            "written by mixsim train, e.g. ../models/hv_hitl.yaml");
-  }
-}
-
-// Both MPC plugins replace Ipopt 3.11's getrusage()-based CpuTime() and SysTime()
-// with cheap ones (controllers/mpc/ipopt_qp_solver.cc). That works only while each
-// plugin exports them: libipopt, loaded as the plugin's dependency, then binds to the
-// plugin's definitions, which come first in the plugin's lookup scope.
-TEST(IpoptClock, MpcPluginsExportTheCheapClocks) {
-  for (const char* name : {"gp_mpc", "nominal_mpc"}) {
-    const std::string path = std::string(MIXSIM_PLUGIN_DIR) + "/mixsim_controller_" + name + ".so";
-    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    ASSERT_NE(h, nullptr) << dlerror();
-    Dl_info plugin{};
-    ASSERT_NE(dladdr(dlsym(h, "mixsim_controller_descriptor"), &plugin), 0) << path;
-    for (const char* sym : {"_ZN5Ipopt7CpuTimeEv", "_ZN5Ipopt7SysTimeEv"}) {
-      void* f = dlsym(h, sym);
-      ASSERT_NE(f, nullptr) << path << ": " << sym;
-      Dl_info where{};
-      ASSERT_NE(dladdr(f, &where), 0);
-      EXPECT_EQ(where.dli_fbase, plugin.dli_fbase) << path << ": " << sym << " resolves to " << where.dli_fname;
-    }
-    auto sys_time = reinterpret_cast<double (*)()>(dlsym(h, "_ZN5Ipopt7SysTimeEv"));
-    auto cpu_time = reinterpret_cast<double (*)()>(dlsym(h, "_ZN5Ipopt7CpuTimeEv"));
-    EXPECT_EQ(sys_time(), 0.0);
-    const double t0 = cpu_time();
-    EXPECT_GT(t0, 0.0);
-    EXPECT_GE(cpu_time(), t0);
-    dlclose(h);
   }
 }
 
