@@ -9,7 +9,9 @@ namespace {
 class TrainCli final : public CliCommand {
  public:
   CLI::App* Register(CLI::App* app) override {
-    CLI::App* cmd = app->add_subcommand("train", "Train the ARX+GP human-driver model on driving logs");
+    CLI::App* cmd = app->add_subcommand("train", "Train a human-driver model on driving logs");
+    cmd->add_option("--type", a_.type, "Model: arx_gp (eq. 10a) or idm (closed-loop IDM, profiles, OU)")
+        ->capture_default_str()->check(CLI::IsMember({"arx_gp", "idm"}));
     cmd->add_option("--runs", a_.runs, "Run CSVs (data/hitl/ format)")->required()->expected(1, -1);
     cmd->add_option("--out", a_.out, "Model file to write (YAML)")->required();
     cmd->add_option("--inducing", a_.inducing, "FITC inducing points")->capture_default_str()
@@ -18,14 +20,19 @@ class TrainCli final : public CliCommand {
         ->capture_default_str()->check(CLI::Range(1, 1000));
     cmd->add_option("--restarts", a_.restarts, "Hyperparameter optimiser restarts")
         ->capture_default_str()->check(CLI::Range(1, 100));
-    cmd->add_option("--seed", a_.seed, "Seed for restarts and k-means")->capture_default_str();
+    seed_ = cmd->add_option("--seed", a_.seed, "Seed for restarts and k-means (arx_gp, default 1) or the "
+                            "optimiser (idm, default 42)");
     cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
     return cmd;
   }
-  int Run() override { return TrainCommand(a_); }
+  int Run() override {
+    a_.seed_given = seed_->count() > 0;
+    return TrainCommand(a_);
+  }
 
  private:
   TrainArgs a_;
+  CLI::Option* seed_ = nullptr;
 };
 
 class EvaluateCli final : public CliCommand {
@@ -38,6 +45,9 @@ class EvaluateCli final : public CliCommand {
     cmd->add_flag("--leave-one-out", a_.leave_one_out,
                   "Also retrain without each run and score it (slow: one training per run)");
     cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
+    cmd->add_option("--profile", a_.profile,
+                    "idm models: pooled, or auto (the driver named by the run's file, else pooled)")
+        ->capture_default_str()->check(CLI::IsMember({"pooled", "auto"}));
     return cmd;
   }
   int Run() override { return EvaluateCommand(a_); }

@@ -11,6 +11,9 @@
 #include "models/arx_gp/evaluation.h"
 #include "models/arx_gp/model_file.h"
 #include "models/arx_gp/training.h"
+#include "models/idm/evaluation.h"
+#include "models/idm/model_file.h"
+#include "models/idm/training.h"
 
 namespace mixsim {
 namespace {
@@ -64,11 +67,71 @@ void PrintHeader(const char* title) {
               title);
 }
 
+void PrintIdmRow(const std::string& file, const std::string& profile, const ClosedLoopScores& arx,
+                 const ClosedLoopScores& m) {
+  const double cov = m.Coverage();
+  char coverage[16] = "–";
+  if (!std::isnan(cov)) std::snprintf(coverage, sizeof coverage, "%.1f %%", 100.0 * cov);
+  std::printf("| %-24s | %-7s | %5ld | %6.3f | %6.2f | %6.3f | %6.2f | %6.2f | %2d | %5.2f | %s |\n", file.c_str(),
+              profile.c_str(), m.n, arx.SpeedRmse(), arx.GapRmse(), m.SpeedRmse(), m.GapRmse(), m.min_gap_m,
+              m.false_collisions, m.max_abs_accel_mps2, coverage);
+}
+
+void PrintIdmSet(const char* title, const IdmEvaluationSet& set) {
+  std::printf("%s\n\n| run | profile | n | ARX speed | ARX gap | speed | gap | min gap | false coll. | max abs a "
+              "| ±2σ coverage |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+              title);
+  for (const IdmRunScores& r : set.runs) PrintIdmRow(r.file, r.profile, r.arx, r.model);
+  PrintIdmRow("pooled", "", set.arx_pooled, set.model_pooled);
+}
+
+IdmTrainOptions IdmOptions(std::uint64_t seed) {
+  IdmTrainOptions o;
+  o.seed = seed;
+  return o;
+}
+
+int TrainIdm(const TrainArgs& a, const std::vector<HitlRun>& runs) {
+  IdmTrainReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const HumanModel model = TrainIdmModel(runs, IdmOptions(a.seed_given ? a.seed : 42), &report);
+  for (const std::string& line : report.log) std::cout << line << "\n";
+  WriteAtomically(a.out, HumanModelToYaml(model), "model file");
+  std::printf("trained on %zu runs (%d closed-loop rollouts of the training set) in %.1f s; wrote %s\n", runs.size(),
+              report.evaluations, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              a.out.c_str());
+  return 0;
+}
+
+int EvaluateIdm(const EvaluateArgs& a, const std::vector<HitlRun>& runs) {
+  const HumanModel model = ReadHumanModel(a.model);
+  IdmEvaluationReport report;
+  report.model = a.model;
+  report.profile = a.profile;
+  const ProfileChoice choice = a.profile == "auto" ? ProfileChoice::kAuto : ProfileChoice::kPooled;
+  report.set = EvaluateIdmModel(model, runs, choice);
+  PrintIdmSet("Closed loop on the given runs (speed [m/s], gap [m], min gap [m], max abs a [m/s^2])", report.set);
+  report.has_leave_one_out = a.leave_one_out;
+  if (a.leave_one_out) {
+    std::fprintf(stderr, "leave-one-run-out: %zu trainings\n", runs.size());
+    report.leave_one_out = LeaveOneRunOutIdm(runs, IdmOptions(model.provenance.seed));
+    std::printf("\n");
+    PrintIdmSet("Leave-one-run-out, pooled profile: each run by a model trained on the others",
+                report.leave_one_out.pooled_profile);
+    std::printf("\n");
+    PrintIdmSet("Leave-one-run-out, driver profile (pooled when the driver has no other run)",
+                report.leave_one_out.driver_profile);
+  }
+  if (!a.json.empty()) WriteAtomically(a.json, IdmEvaluationJson(report), "evaluation file");
+  return 0;
+}
+
 }  // namespace
 
 int TrainCommand(const TrainArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);
+  if (a.type == "idm") return TrainIdm(a, runs);
   HvTrainReport report;
   const auto t0 = std::chrono::steady_clock::now();
   const HvModel model = TrainHvModel(runs, TrainOptions(a.inducing, a.subsample, a.restarts, a.seed), &report);
@@ -82,6 +145,9 @@ int TrainCommand(const TrainArgs& a) {
 
 int EvaluateCommand(const EvaluateArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
+  if (ModelFileFormat(a.model) == std::string(kHumanModelFormat)) {
+    return EvaluateIdm(a, LoadRuns(a.runs, a.keep_collisions));
+  }
   const HvModel model = ReadHvModel(a.model);
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);
   EvaluationReport report;

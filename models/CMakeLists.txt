@@ -1,5 +1,5 @@
 # models/: human-driver models and learning. No simulator or controller types.
-# One folder per driver type (arx/, arx_gp/), each an entry of the factory table in
+# One folder per driver type (arx/, arx_gp/, idm/), each an entry of the factory table in
 # driver_factory.cc; gp*, hitl_data are shared by the learned types.
 add_library(mixsim_models STATIC
   driver_factory.cc
@@ -16,6 +16,9 @@ find_package(nlohmann_json 3 REQUIRED)
 target_sources(mixsim_models PRIVATE
   gp.cc gp_train.cc hitl_data.cc
   arx_gp/arx_gp_model.cc arx_gp/model_file.cc arx_gp/arx_gp_driver.cc arx_gp/driver_type.cc
-  arx_gp/training.cc arx_gp/evaluation.cc)
+  arx_gp/training.cc arx_gp/evaluation.cc
+  closed_loop.cc
+  idm/idm_driver.cc idm/idm_params_io.cc idm/model_file.cc idm/driver_type.cc idm/training.cc
+  idm/evaluation.cc)
 target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp
   nlohmann_json::nlohmann_json)

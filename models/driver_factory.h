@@ -3,6 +3,7 @@
 //   driver: {type: arx}                                    eq. (2), the paper's coefficients
 //   driver: {type: arx, c: [...4], b: [...4]}              eq. (2), other coefficients
 //   driver: {type: arx_gp, model: FILE, gp: exact, mode: mean}   eq. (10a) from a model file
+//   driver: {type: idm, model: FILE, profile: pooled, mode: mean}  IDM fitted in closed loop
 // Each type is one folder of models/ exposing a DriverType; adding a type is that
 // folder plus one entry of the table in models/driver_factory.cc.
 #pragma once

@@ -61,3 +61,8 @@ add_test(NAME layer_check_selftest
          COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/check_layers_test.sh
                  ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh)
 set_tests_properties(layer_check layer_check_selftest PROPERTIES LABELS lint)
+# Driver type idm (issue 10): one test per source of models/idm/, and the closed-loop protocol.
+mixsim_add_test(idm_driver_test SOURCES models/idm/idm_driver_test.cc LIBS mixsim_models)
+mixsim_add_test(idm_model_file_test SOURCES models/idm/model_file_test.cc LIBS mixsim_models)
+mixsim_add_test(idm_training_test SOURCES models/idm/training_test.cc LIBS mixsim_models)
+mixsim_add_test(closed_loop_test SOURCES models/closed_loop_test.cc LIBS mixsim_models)

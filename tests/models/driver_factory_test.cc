@@ -31,7 +31,7 @@ std::string ErrorOf(const std::string& yaml) {
 TEST(DriverFactory, TheTableNamesEveryType) {
   std::vector<std::string> names;
   for (const DriverType& t : DriverTypes()) names.emplace_back(t.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"arx", "arx_gp"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"arx", "arx_gp", "idm"}));
 }
 
 TEST(DriverFactory, ReadsArxWithDefaultsAndOwnCoefficients) {
@@ -64,8 +64,8 @@ TEST(DriverFactory, ReadsArxGpWithItsModelFile) {
 }
 
 TEST(DriverFactory, ErrorsSayWhereAndWhat) {
-  EXPECT_EQ(ErrorOf("{c: [1, 2, 3, 4]}"), "w.yaml:1:1: hv.driver.type: missing key; expected the driver type (arx or arx_gp)");
-  EXPECT_EQ(ErrorOf("{type: idm}"), "w.yaml:1:8: hv.driver.type: expected arx or arx_gp, got 'idm'");
+  EXPECT_EQ(ErrorOf("{c: [1, 2, 3, 4]}"), "w.yaml:1:1: hv.driver.type: missing key; expected the driver type (arx, arx_gp or idm)");
+  EXPECT_EQ(ErrorOf("{type: gipps}"), "w.yaml:1:8: hv.driver.type: expected arx, arx_gp or idm, got 'gipps'");
   EXPECT_EQ(ErrorOf("{type: arx, gp: fitc}"),
             "w.yaml:1:13: hv.driver.gp: unknown key; expected one of type, c, b, got 'gp'");
   EXPECT_EQ(ErrorOf("{type: arx, c: [1, 2]}"),

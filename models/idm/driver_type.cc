@@ -1,0 +1,58 @@
+#include "models/idm/driver_type.h"
+
+#include <random>
+#include <vector>
+
+#include "models/idm/idm_params_io.h"
+
+namespace mixsim {
+namespace {
+
+std::shared_ptr<const DriverConfig> Read(ParamReader* r) {
+  auto c = std::make_shared<IdmDriverConfig>();
+  IdmDriverOptions& o = c->options;
+  if (r->Has("model")) {
+    c->model_path = r->Path("model", "");
+    c->model = std::make_shared<const HumanModel>(ReadHumanModel(c->model_path));
+    std::vector<std::string> choices = {"pooled", "sample"};
+    for (const auto& [name, p] : c->model->profiles) choices.push_back(name);
+    c->profile = r->Choice("profile", "pooled", choices);
+    if (c->profile == "sample" && c->model->profiles.empty()) {
+      r->Fail("profile", "the model file has no driver profiles to sample from; use pooled");
+    }
+    o.params = c->profile == "pooled" || c->profile == "sample" ? c->model->pooled : c->model->profiles.at(c->profile);
+    o.limits = c->model->limits;
+    o.ou = c->model->ou;
+  } else {
+    o.params = ReadIdmParams(r, IdmParams{}, false);
+    o.ou.theta_s = r->PositiveDouble("ou_theta_s", o.ou.theta_s);
+    o.ou.sigma_mps2 = r->Double("ou_sigma_mps2", o.ou.sigma_mps2, 0.0);
+  }
+  o.sample = r->Choice("mode", "mean", {"mean", "sample"}) == "sample";
+  o.limits.a_min_mps2 = r->Double("vehicle_a_min_mps2", o.limits.a_min_mps2, -100.0, -1e-9);
+  o.limits.a_max_mps2 = r->PositiveDouble("vehicle_a_max_mps2", o.limits.a_max_mps2);
+  return c;
+}
+
+std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_t seed) {
+  return std::make_unique<const IdmDriver>(IdmOptionsFor(static_cast<const IdmDriverConfig&>(config), seed));
+}
+
+}  // namespace
+
+IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
+  IdmDriverOptions o = c.options;
+  o.seed = seed;
+  if (c.profile == "sample" && c.model && !c.model->profiles.empty()) {
+    // A stream of its own, so the profile drawn does not shift the OU stream.
+    std::mt19937_64 g(seed ^ 0x9e3779b97f4a7c15ULL);
+    auto it = c.model->profiles.begin();
+    std::advance(it, static_cast<long>(g() % c.model->profiles.size()));
+    o.params = it->second;
+  }
+  return o;
+}
+
+DriverType IdmDriverType() { return {"idm", &Read, &Make}; }
+
+}  // namespace mixsim

@@ -1,0 +1,33 @@
+// The `idm` entry of the driver factory table (models/driver_factory.h).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "models/driver_factory.h"
+#include "models/idm/idm_driver.h"
+#include "models/idm/model_file.h"
+
+namespace mixsim {
+
+// World keys (docs/worlds.md, hv.driver), either the parameters themselves:
+//   {type: idm, v0_mps, time_gap_s, s0_m, a_max_mps2, b_comf_mps2, reaction_s, lag_s,
+//    departure_s, mode: mean|sample, ou_theta_s, ou_sigma_mps2}
+// or a model file written by `mixsim train --type idm`:
+//   {type: idm, model: FILE, profile: pooled|<driver initials>|sample, mode: mean|sample}
+// `profile: sample` draws one of the file's driver profiles from the world's seed.
+// Both forms take vehicle_a_min_mps2 / vehicle_a_max_mps2 (default the file's, else -8 / 4).
+struct IdmDriverConfig final : DriverConfig {
+  std::string model_path;                   // empty: the parameters were given inline
+  std::shared_ptr<const HumanModel> model;  // loaded once, shared read-only
+  std::string profile = "pooled";
+  IdmDriverOptions options;  // params: inline or the chosen profile (not for `sample`)
+};
+
+// The options of one driver: `config`'s, with the profile drawn from `seed` when
+// profile is `sample`, and seed as the OU stream's seed.
+IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& config, std::uint64_t seed);
+
+DriverType IdmDriverType();
+
+}  // namespace mixsim

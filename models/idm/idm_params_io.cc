@@ -1,0 +1,31 @@
+#include "models/idm/idm_params_io.h"
+
+#include "common/format.h"
+
+namespace mixsim {
+
+IdmParams ReadIdmParams(ParamReader* r, const IdmParams& defaults, bool required) {
+  auto get = [&](const char* key, double def, bool positive, const char* what) {
+    if (required) r->Require(key, what);
+    return positive ? r->PositiveDouble(key, def) : r->Double(key, def, 0.0);
+  };
+  IdmParams p;
+  p.v0_mps = get("v0_mps", defaults.v0_mps, true, "the desired speed in m/s");
+  p.time_gap_s = get("time_gap_s", defaults.time_gap_s, false, "the time gap T in s");
+  p.s0_m = get("s0_m", defaults.s0_m, false, "the standstill gap in m");
+  p.a_max_mps2 = get("a_max_mps2", defaults.a_max_mps2, true, "the IDM's maximum acceleration in m/s^2");
+  p.b_comf_mps2 = get("b_comf_mps2", defaults.b_comf_mps2, true, "the comfortable deceleration in m/s^2");
+  p.reaction_s = get("reaction_s", defaults.reaction_s, false, "the reaction delay in s");
+  p.lag_s = get("lag_s", defaults.lag_s, true, "the actuation lag in s");
+  p.departure_s = get("departure_s", defaults.departure_s, false, "the departure reaction time in s");
+  return p;
+}
+
+std::string IdmParamsFlow(const IdmParams& p) {
+  return "{v0_mps: " + FormatShortest(p.v0_mps) + ", time_gap_s: " + FormatShortest(p.time_gap_s) +
+         ", s0_m: " + FormatShortest(p.s0_m) + ", a_max_mps2: " + FormatShortest(p.a_max_mps2) +
+         ", b_comf_mps2: " + FormatShortest(p.b_comf_mps2) + ", reaction_s: " + FormatShortest(p.reaction_s) +
+         ", lag_s: " + FormatShortest(p.lag_s) + ", departure_s: " + FormatShortest(p.departure_s) + "}";
+}
+
+}  // namespace mixsim

@@ -1,0 +1,222 @@
+#include "models/idm/model_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/format.h"
+#include "common/yaml_params.h"
+#include "models/idm/idm_params_io.h"
+
+namespace mixsim {
+namespace {
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A nested map of `parent` (already declared used by the caller), read strictly.
+Params Child(const YAML::Node& parent, const std::string& key, const std::string& path,
+             const YamlSource& src) {
+  return MapToParams(parent[key], path, src);
+}
+
+VehicleLimits ReadLimits(const Params& p) {
+  ParamReader r(p);
+  r.Require("a_min_mps2", "the vehicle's braking limit in m/s^2 (< 0)");
+  r.Require("a_max_mps2", "the vehicle's acceleration limit in m/s^2 (> 0)");
+  VehicleLimits l;
+  l.a_min_mps2 = r.Double("a_min_mps2", l.a_min_mps2, -100.0, -1e-9);
+  l.a_max_mps2 = r.PositiveDouble("a_max_mps2", l.a_max_mps2);
+  r.Finish();
+  return l;
+}
+
+}  // namespace
+
+std::string DriverOfRunName(std::string_view file_name) {
+  const std::size_t slash = file_name.find_last_of('/');
+  if (slash != std::string_view::npos) file_name.remove_prefix(slash + 1);
+  if (file_name.ends_with(".csv")) file_name.remove_suffix(4);
+  const std::size_t at = file_name.rfind("_driver");
+  if (!file_name.starts_with("scenario") || at == std::string_view::npos) return "";
+  return std::string(file_name.substr(at + 7));
+}
+
+std::string HumanModelToYaml(const HumanModel& m) {
+  const HumanModelProvenance& p = m.provenance;
+  std::ostringstream o;
+  o << "# mixsim human-driver model for driver type idm (models/idm/idm_driver.h, docs/hv_model.md):\n"
+       "# IDM (delta = 4) with a reaction delay on the car ahead, a departure reaction, an\n"
+       "# actuation lag and the vehicle limits; gaps are bumper to bumper. Written by\n"
+       "# mixsim train --type idm (models/idm/model_file.cc).\n";
+  o << "format: " << kHumanModelFormat << "\n";
+  o << "version: " << kHumanModelVersion << "\n";
+  o << "vehicle: {a_min_mps2: " << FormatShortest(m.limits.a_min_mps2)
+    << ", a_max_mps2: " << FormatShortest(m.limits.a_max_mps2) << "}\n";
+  o << "pooled: " << IdmParamsFlow(m.pooled) << "\n";
+  o << "profiles:" << (m.profiles.empty() ? " {}" : "") << "\n";
+  for (const auto& [name, params] : m.profiles) o << "  " << name << ": " << IdmParamsFlow(params) << "\n";
+  o << "stochastic: {ou_theta_s: " << FormatShortest(m.ou.theta_s)
+    << ", ou_sigma_mps2: " << FormatShortest(m.ou.sigma_mps2) << "}\n";
+  o << "provenance:\n";
+  o << "  seed: " << p.seed << "\n";
+  o << "  algorithm: " << Quoted(p.algorithm) << "\n";
+  o << "  loss: " << Quoted(p.loss) << "\n";
+  o << "  pooled_loss: " << FormatShortest(p.pooled_loss) << "\n";
+  o << "  profile_keys: [";
+  for (std::size_t i = 0; i < p.profile_keys.size(); ++i) o << (i ? ", " : "") << p.profile_keys[i];
+  o << "]\n";
+  o << "  coverage_target: " << FormatShortest(p.coverage_target) << "\n";
+  o << "  train_coverage_2sigma: " << FormatShortest(p.train_coverage_2sigma) << "\n";
+  o << "  ensemble_members: " << p.ensemble_members << "\n";
+  o << "  runs:" << (p.runs.empty() ? " []" : "") << "\n";
+  for (const HumanModelRun& r : p.runs) {
+    o << "    - {file: " << Quoted(r.file) << ", driver: " << Quoted(r.driver)
+      << ", rows_in_file: " << r.rows_in_file << ", rows_used: " << r.rows_used
+      << ", cut_at_collision: " << (r.cut_at_collision ? "true" : "false") << "}\n";
+  }
+  return o.str();
+}
+
+HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(SourceMark{source, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+  if (!root.IsMap()) {
+    throw ConfigError(SourceMark{source, 1, 1}, "",
+                      "expected a " + std::string(kHumanModelFormat) + " file (a map)");
+  }
+  const YamlSource src{source, "", {}};
+  const Params top = MapToParams(root, "", src);
+  ParamReader r(top);
+  // Format and version first: a newer file is reported as such, not as unknown keys.
+  r.Require("format", "'" + std::string(kHumanModelFormat) + "'");
+  const std::string format = r.String("format", "");
+  if (format != kHumanModelFormat) {
+    r.Fail("format", "expected '" + std::string(kHumanModelFormat) + "', got '" + format + "'");
+  }
+  r.Require("version", std::to_string(kHumanModelVersion));
+  const std::int64_t version = r.Int("version", 0, 0);
+  if (version != kHumanModelVersion) {
+    r.Fail("version", "expected " + std::to_string(kHumanModelVersion) + ", got " + std::to_string(version) +
+                          " (this build reads " + std::string(kHumanModelFormat) + " version " +
+                          std::to_string(kHumanModelVersion) + ")");
+  }
+  HumanModel m;
+  for (const char* key : {"vehicle", "pooled", "profiles", "stochastic", "provenance"}) {
+    r.Require(key, std::string("the '") + key + "' map");
+    r.Use(key);
+  }
+  r.Finish();
+
+  m.limits = ReadLimits(Child(root, "vehicle", "vehicle", src));
+  {
+    const Params params = Child(root, "pooled", "pooled", src);  // the reader keeps a reference
+    ParamReader pr(params);
+    m.pooled = ReadIdmParams(&pr, IdmParams{}, true);
+    pr.Finish();
+  }
+  {
+    const Params profiles = Child(root, "profiles", "profiles", src);  // checks map and duplicates
+    for (const ParamEntry& e : profiles.entries) {
+      if (e.kind != ParamKind::kMap) {
+        throw ConfigError(e.mark, "profiles." + e.key, "expected a map of the IDM keys");
+      }
+      const Params params = Child(root["profiles"], e.key, "profiles." + e.key, src);
+      ParamReader pr(params);
+      m.profiles[e.key] = ReadIdmParams(&pr, IdmParams{}, true);
+      pr.Finish();
+    }
+  }
+  {
+    const Params params = Child(root, "stochastic", "stochastic", src);
+    ParamReader sr(params);
+    sr.Require("ou_theta_s", "the OU correlation time in s");
+    sr.Require("ou_sigma_mps2", "the OU stationary standard deviation in m/s^2");
+    m.ou.theta_s = sr.PositiveDouble("ou_theta_s", m.ou.theta_s);
+    m.ou.sigma_mps2 = sr.Double("ou_sigma_mps2", m.ou.sigma_mps2, 0.0);
+    sr.Finish();
+  }
+  {
+    const Params prov = Child(root, "provenance", "provenance", src);
+    ParamReader pr(prov);
+    HumanModelProvenance& p = m.provenance;
+    for (const char* key : {"seed", "algorithm", "loss", "pooled_loss", "profile_keys", "coverage_target",
+                            "train_coverage_2sigma", "ensemble_members", "runs"}) {
+      pr.Require(key, "the training's " + std::string(key));
+    }
+    p.seed = static_cast<std::uint64_t>(pr.Int("seed", 42, 0));
+    p.algorithm = pr.String("algorithm", "");
+    p.loss = pr.String("loss", "");
+    p.pooled_loss = pr.Double("pooled_loss", 0.0);
+    p.coverage_target = pr.Double("coverage_target", 0.94, 0.0, 1.0);
+    p.train_coverage_2sigma = pr.Double("train_coverage_2sigma", 0.0, 0.0, 1.0);
+    p.ensemble_members = static_cast<int>(pr.Int("ensemble_members", 100, 1));
+    pr.Use("profile_keys");
+    const YAML::Node keys = root["provenance"]["profile_keys"];
+    if (!keys.IsSequence()) {
+      throw ConfigError(MarkOf(keys, "provenance.profile_keys", src), "provenance.profile_keys",
+                        "expected a list of key names");
+    }
+    for (const YAML::Node& k : keys) p.profile_keys.push_back(k.Scalar());
+    pr.Use("runs");
+    const YAML::Node runs = root["provenance"]["runs"];
+    if (!runs.IsSequence()) {
+      throw ConfigError(MarkOf(runs, "provenance.runs", src), "provenance.runs", "expected a list of runs");
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const std::string path = "provenance.runs[" + std::to_string(i) + "]";
+      const Params params = MapToParams(runs[i], path, src);
+      ParamReader rr(params);
+      for (const char* key : {"file", "driver", "rows_in_file", "rows_used", "cut_at_collision"}) {
+        rr.Require(key, std::string("the run's ") + key);
+      }
+      HumanModelRun run;
+      run.file = rr.String("file", "");
+      run.driver = rr.String("driver", "");
+      run.rows_in_file = static_cast<int>(rr.Int("rows_in_file", 0, 0));
+      run.rows_used = static_cast<int>(rr.Int("rows_used", 0, 0));
+      run.cut_at_collision = rr.Bool("cut_at_collision", false);
+      rr.Finish();
+      p.runs.push_back(std::move(run));
+    }
+    pr.Finish();
+  }
+  return m;
+}
+
+HumanModel ReadHumanModel(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return HumanModelFromYaml(text.str(), path);
+}
+
+std::optional<std::string> ModelFileFormat(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(SourceMark{path, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
+  }
+  if (!root.IsMap() || !root["format"] || !root["format"].IsScalar()) return std::nullopt;
+  return root["format"].Scalar();
+}
+
+}  // namespace mixsim
