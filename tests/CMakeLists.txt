@@ -66,3 +66,4 @@ mixsim_add_test(idm_driver_test SOURCES models/idm/idm_driver_test.cc LIBS mixsi
 mixsim_add_test(idm_model_file_test SOURCES models/idm/model_file_test.cc LIBS mixsim_models)
 mixsim_add_test(idm_training_test SOURCES models/idm/training_test.cc LIBS mixsim_models)
 mixsim_add_test(closed_loop_test SOURCES models/closed_loop_test.cc LIBS mixsim_models)
+mixsim_add_test(idm_driver_type_test SOURCES models/idm/driver_type_test.cc LIBS mixsim_models)

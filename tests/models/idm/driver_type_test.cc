@@ -1,0 +1,83 @@
+#include "models/idm/driver_type.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+
+#include "common/yaml_params.h"
+#include "models/closed_loop.h"
+
+namespace mixsim {
+namespace {
+
+DriverSpec Read(const std::string& yaml) {
+  YamlSource src;
+  src.file = "w.yaml";
+  src.base_dir = std::string(MIXSIM_SOURCE_DIR) + "/worlds";
+  return ReadDriverSpec(MapToParams(YAML::Load(yaml), "hv.driver", src));
+}
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    Read(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(IdmDriverType, ReadsInlineParameters) {
+  const DriverSpec d = Read("{type: idm, v0_mps: 30, time_gap_s: 1.5, s0_m: 2, reaction_s: 0.5, mode: sample}");
+  const auto& c = dynamic_cast<const IdmDriverConfig&>(*d.config);
+  EXPECT_EQ(c.options.params.v0_mps, 30.0);
+  EXPECT_EQ(c.options.params.time_gap_s, 1.5);
+  EXPECT_EQ(c.options.params.lag_s, IdmParams{}.lag_s);  // a default
+  EXPECT_TRUE(c.options.sample);
+  EXPECT_EQ(c.options.limits.a_min_mps2, -8.0);
+}
+
+TEST(IdmDriverType, ReadsTheShippedModelFileAndItsProfiles) {
+  const DriverSpec d = Read("{type: idm, model: ../models/human_hitl.yaml, profile: ZH}");
+  const auto& c = dynamic_cast<const IdmDriverConfig&>(*d.config);
+  EXPECT_EQ(c.options.params.time_gap_s, c.model->profiles.at("ZH").time_gap_s);
+  EXPECT_FALSE(c.options.sample);
+  EXPECT_EQ(ErrorOf("{type: idm, model: ../models/human_hitl.yaml, profile: XX}"),
+            "w.yaml:1:56: hv.driver.profile: expected pooled, sample, RZ, YN or ZH, got 'XX'");
+  EXPECT_EQ(ErrorOf("{type: idm, time_gap: 1}").substr(0, 57),
+            "w.yaml:1:13: hv.driver.time_gap: unknown key; expected on");
+  EXPECT_EQ(ErrorOf("{type: idm, lag_s: 0}"), "w.yaml:1:20: hv.driver.lag_s: expected a number > 0, got 0");
+}
+
+TEST(IdmDriverType, SampleProfileDrawsOnePerSeedDeterministically) {
+  const DriverSpec d = Read("{type: idm, model: ../models/human_hitl.yaml, profile: sample, mode: sample}");
+  const auto& c = dynamic_cast<const IdmDriverConfig&>(*d.config);
+  std::set<double> drawn;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const IdmDriverOptions a = IdmOptionsFor(c, seed), b = IdmOptionsFor(c, seed);
+    EXPECT_EQ(a.params.time_gap_s, b.params.time_gap_s);
+    drawn.insert(a.params.time_gap_s);
+  }
+  EXPECT_EQ(drawn.size(), 3u);
+}
+
+// Every sampled human (100 seeds, profile and OU drawn) stays within the vehicle's limits
+// on a bundled run and never reverses.
+TEST(IdmDriverType, SampledHumansStayWithinTheVehicleLimits) {
+  const DriverSpec d = Read("{type: idm, model: ../models/human_hitl.yaml, profile: sample, mode: sample}");
+  const HitlRun run = LoadHitlRun(std::string(MIXSIM_SOURCE_DIR) + "/data/hitl/scenario1_driverYN.csv");
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    const auto driver = MakeDriver(d, seed);
+    const ClosedLoopTrajectory tr = RolloutOnRun(*driver, run);
+    for (std::size_t k = 0; k < tr.a_mps2.size(); ++k) {
+      // a = (v_{k+1} - v_k) / dt_k: the limit within the rounding of that difference.
+      ASSERT_GE(tr.a_mps2[k], -8.0 - 1e-9) << seed << " " << k;
+      ASSERT_LE(tr.a_mps2[k], 4.0 + 1e-9) << seed << " " << k;
+      ASSERT_GE(tr.v_mps[k], 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mixsim
