@@ -173,6 +173,30 @@ TEST_F(Cli, TrainEvaluateAndDriveWithTheModel) {
   EXPECT_NE(a, c);
 }
 
+// train --type idm -> evaluate (closed loop, issue 10's JSON keys) -> a world driven by it.
+TEST_F(Cli, TrainAndEvaluateIdmAndDriveWithIt) {
+  const std::string run = std::string(MIXSIM_SOURCE_DIR) + "/data/hitl/scenario1_driverZH.csv";
+  const std::string model = (dir_ / "h.yaml").string();
+  const Result t = Mixsim("train --type idm --runs " + run + " --out " + model);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("trained on 1 runs"), std::string::npos) << t.out;
+  const Result e = Mixsim("evaluate --model " + model + " --runs " + run + " --profile auto --json " +
+                          (dir_ / "h.json").string());
+  ASSERT_EQ(e.code, 0) << e.out;
+  const std::string json = mixsim::testing::ReadFile(dir_ / "h.json");
+  for (const char* key : {"\"rollout_speed_rmse_mps\"", "\"rollout_gap_rmse_m\"", "\"rollout_min_gap_m\"",
+                          "\"rollout_false_collisions\"", "\"rollout_max_abs_accel_mps2\"",
+                          "\"rollout_coverage_2sigma_speed\"", "\"arx\"", "\"model\"", "\"pooled\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  EXPECT_NE(json.find("\"profile\": \"ZH\""), std::string::npos) << json;
+  std::string text = kAccWorld;
+  text.replace(text.find("hv: {p0_m: -30, v0_mps: 10}"), 27,
+               "hv: {p0_m: -30, v0_mps: 10, driver: {type: idm, model: h.yaml, profile: sample, mode: sample}}");
+  const std::string w = World("w.yaml", text);
+  EXPECT_EQ(Mixsim("run " + w + " --quiet --set seed=3 --out " + (dir_ / "i").string()).code, 0);
+}
+
 TEST_F(Cli, BadModelFileIsABadInputError) {
   const std::string model = World("bad_model.yaml", "format: mixsim-hv-model\nversion: 9\n");
   std::string text = kAccWorld;
