@@ -1,4 +1,5 @@
 #include "common/csv.h"
+#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -12,14 +13,7 @@
 namespace mixsim {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::ErrorOf;
 
 TEST(CsvTable, OneRuleForBomCrlfWhitespaceAndTrailingBlankLines) {
   const CsvTable t = CsvTable::Parse("\xEF\xBB\xBF t_s ,v_mps\r\n0, 1.5\r\n 0.1 ,\t2\r\n\r\n  \n", "r.csv");

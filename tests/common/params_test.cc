@@ -1,4 +1,5 @@
 #include "common/params.h"
+#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -22,14 +23,7 @@ Params Make(std::vector<ParamEntry> entries) {
   return p;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::ErrorOf;
 
 TEST(ParamReader, ReadsValuesAndDefaults) {
   const Params p = Make({Scalar("horizon_steps", "12", 4), Scalar("q_ref", "2.5", 5),

@@ -3,18 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "tests/testing/error_of.h"
 
 namespace mixsim::run_files {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test_support::ErrorOf;
 
 TEST(RunFiles, TrajectoryColumnsFollowOneRule) {
   EXPECT_EQ(VehicleNames(2), (std::vector<std::string>{"av1", "av2", "hv"}));

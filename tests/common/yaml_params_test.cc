@@ -1,4 +1,5 @@
 #include "common/yaml_params.h"
+#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -8,14 +9,7 @@
 namespace mixsim {
 namespace {
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::ErrorOf;
 
 TEST(MapToParams, FlattensOneLevelWithOneBasedMarks) {
   const YAML::Node root = YAML::Load("a: 1\nb: [2, 3]\nc: {d: 4}\ne:\nf: [{g: 1}]\n");

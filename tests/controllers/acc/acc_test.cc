@@ -1,4 +1,5 @@
 #include "controllers/acc/acc.h"
+#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -24,14 +25,7 @@ Params Make(std::vector<ParamEntry> entries) {
   return p;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::ErrorOf;
 
 ControllerContext TwoAvs() {
   ControllerContext ctx;
