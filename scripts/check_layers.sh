@@ -21,19 +21,20 @@ layers="common models controllers sim render app"
 bad=0
 for folder in $layers; do
   [[ -d $folder ]] || continue
-  while IFS= read -r hit; do
-    file=${hit%%:*}
-    rest=${hit#*:}
-    line=${rest%%:*}
-    inc=$(sed -E 's/.*#include "([^"]+)".*/\1/' <<<"$rest")
-    top=${inc%%/*}
-    [[ $inc == */* ]] || continue                       # a local "x.h"
-    [[ " $layers " == *" $top "* ]] || continue         # a generated or system path
-    if [[ " ${allowed[$folder]} " != *" $top "* ]]; then
-      echo "$file:$line: $folder/ includes \"$inc\" from $top/, a layer above it (allowed: ${allowed[$folder]})"
-      bad=1
-    fi
-  done < <(grep -rn --include='*.h' --include='*.cc' -E '^\s*#\s*include\s+"' "$folder" || true)
+  # One awk pass per folder: "file:line: folder/ includes ..." for each upward include.
+  out=$(grep -rn --include='*.h' --include='*.cc' -E '^[[:space:]]*#[[:space:]]*include[[:space:]]+"[^"]+/' "$folder" |
+    awk -v folder="$folder" -v allowed=" ${allowed[$folder]} " -v layers=" $layers " '{
+      split($0, parts, ":"); file = parts[1]; line = parts[2]
+      inc = $0; sub(/^[^"]*"/, "", inc); sub(/".*$/, "", inc)
+      top = inc; sub(/\/.*$/, "", top)
+      if (index(layers, " " top " ") == 0) next       # a generated or system path
+      if (index(allowed, " " top " ") == 0)
+        printf "%s:%s: %s/ includes \"%s\" from %s/, a layer above it (allowed:%s)\n", file, line, folder, inc, top, substr(allowed, 1, length(allowed) - 1)
+    }' || true)
+  if [[ -n $out ]]; then
+    echo "$out"
+    bad=1
+  fi
 done
 if [[ $bad -ne 0 ]]; then
   echo "check_layers: FAILED (order: common <- models <- controllers <- sim <- render <- app)"
