@@ -4,6 +4,22 @@
 
 namespace mixsim {
 
+double HvSpeedWithinLimits(const HvLimits& lim, double dt_s, double v_mps, double a_prev_mps2,
+                           double v_wanted_mps) {
+  if (lim.IsUnlimited()) return v_wanted_mps;  // the paper's eq. (10b), bit for bit
+  const double a_wanted = (v_wanted_mps - v_mps) / dt_s;
+  const double step = lim.jerk_max_mps3 * dt_s;
+  // The previous realised acceleration is within [a_min, a_max] (or the milder one of a
+  // stop), so lo <= hi.
+  const double lo = std::max(lim.a_min_mps2, a_prev_mps2 - step);
+  const double hi = std::min(lim.a_max_mps2, a_prev_mps2 + step);
+  const double a = std::clamp(a_wanted, lo, hi);
+  // Unclipped, the driver's own speed: v + dt * a would round differently, and a world
+  // whose limits never bind keeps its trajectory byte for byte.
+  const double v_next = a == a_wanted ? v_wanted_mps : v_mps + dt_s * a;
+  return std::max(v_next, 0.0);  // a braking car stops, it does not reverse
+}
+
 void KinematicPlant::Reset(SimState* s) {
   const int n = world_.NumAvs();
   s->step = 0;
@@ -31,7 +47,6 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
   const VehicleLimits& lim = world_.limits;
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
-  const double hv_v_next = hv.v_end_mps;
   for (int i = 0; i < n; ++i) {
     double a = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
     applied->av_a_mps2[i] = a;  // the command; a car at rest cannot brake further
@@ -44,6 +59,7 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
     s->av_v_mps[i] = v_next;
     s->av_a_mps2[i] = a;
   }
+  const double hv_v_next = HvSpeedWithinLimits(world_.hv_limits, T, s->hv_v_mps, s->hv_a_mps2, hv.v_end_mps);
   s->hv_p_m += T * s->hv_v_mps;  // (10b)
   s->hv_a_mps2 = (hv_v_next - s->hv_v_mps) / T;
   s->hv_v_mps = hv_v_next;

@@ -106,6 +106,34 @@ void ReadPlatoon(const YAML::Node& node, const std::string& path, const Ctx& ctx
   r.Finish();
 }
 
+// hv.limits: `none`, or a map whose missing keys keep the Jeep-derived defaults.
+HvLimits ReadHvLimits(const YAML::Node& parent, ParamReader& hr, const std::string& path,
+                      const Ctx& ctx) {
+  const YAML::Node node = parent["limits"];
+  if (!node.IsMap()) {
+    const std::string text = hr.String("limits", "");
+    if (text != "none") {
+      hr.Fail("limits", "expected none or a map {a_min_mps2, a_max_mps2, jerk_max_mps3}, got '" +
+                            text + "'");
+    }
+    return HvLimits::Unlimited();
+  }
+  hr.Use("limits");
+  HvLimits l;
+  const Params p = MapToParams(node, path + ".limits", ctx.src);
+  ParamReader r(p);
+  l.a_min_mps2 = r.Double("a_min_mps2", l.a_min_mps2, -100.0, 0.0);
+  if (!(l.a_min_mps2 < 0.0)) r.Fail("a_min_mps2", "expected a number < 0, got " + Num(l.a_min_mps2));
+  l.a_max_mps2 = r.Double("a_max_mps2", l.a_max_mps2, 0.0, 100.0);
+  if (!(l.a_max_mps2 > 0.0)) r.Fail("a_max_mps2", "expected a number > 0, got " + Num(l.a_max_mps2));
+  l.jerk_max_mps3 = r.Double("jerk_max_mps3", l.jerk_max_mps3, 0.0, 1000.0);
+  if (!(l.jerk_max_mps3 > 0.0)) {
+    r.Fail("jerk_max_mps3", "expected a number > 0, got " + Num(l.jerk_max_mps3));
+  }
+  r.Finish();
+  return l;
+}
+
 void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, WorldSpec* w) {
   const Params p = MapToParams(node, path, ctx.src);
   ParamReader r(p);
@@ -116,6 +144,7 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
     // The driver type and its keys belong to models/ (its factory table).
     w->driver = ReadDriverSpec(MapToParams(node["driver"], path + ".driver", ctx.src));
   }
+  if (r.Has("limits")) w->hv_limits = ReadHvLimits(node, r, path, ctx);
   r.Finish();
   const VehicleSpec& last = w->avs.back();
   if (!(w->hv.p0_m < last.p0_m)) {

@@ -1,8 +1,18 @@
 #include "sim/world_spec.h"
 
 #include <cmath>
+#include <limits>
 
 namespace mixsim {
+
+HvLimits HvLimits::Unlimited() {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  return HvLimits{-kInf, kInf, kInf};
+}
+
+bool HvLimits::IsUnlimited() const {
+  return std::isinf(a_min_mps2) && std::isinf(a_max_mps2) && std::isinf(jerk_max_mps3);
+}
 
 std::int64_t WorldSpec::Steps() const { return std::llround(duration_s / dt_s); }
 

@@ -24,6 +24,20 @@ struct VehicleSpec {
   double length_m = 4.9;  // bumper to bumper; a gap below the front vehicle's length is a collision
 };
 
+// What the HV can deliver, whatever its driver asks (hv.limits; docs/physics.md derives
+// the defaults from the Bullet HV preset, the Jeep Grand Cherokee). Both plants clip the
+// HV's acceleration to [a_min_mps2, a_max_mps2] and its change to jerk_max_mps3 per
+// second. `hv.limits: none` (Unlimited()) passes the driver's motion through unchanged,
+// as the paper's simulations did.
+struct HvLimits {
+  double a_min_mps2 = -8.8;    // tyre-limited: mu g = 0.9 x 9.81 (the brakes could give 22.6)
+  double a_max_mps2 = 4.9;     // full throttle in first gear, peak 4.97 at 12 m/s
+  double jerk_max_mps3 = 10.0; // hard human braking (docs/physics.md)
+
+  static HvLimits Unlimited();
+  bool IsUnlimited() const;
+};
+
 struct ReferenceSpec {
   std::string type = "steps";  // steps | csv | wltp
   std::string file;            // csv and wltp: resolved path
@@ -94,6 +108,7 @@ struct WorldSpec {
   std::vector<VehicleSpec> avs;  // leader first
   VehicleSpec hv;
   DriverSpec driver = DefaultDriverSpec();  // hv.driver: a type of models/driver_factory.h
+  HvLimits hv_limits;                       // hv.limits: what the HV's vehicle delivers
 
   ReferenceSpec reference;
   ControllerSpec controller;

@@ -14,6 +14,7 @@ mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)
 mixsim_add_test(world_loader_test SOURCES sim/world_loader_test.cc LIBS mixsim_sim)
 mixsim_add_test(plugin_loader_test SOURCES sim/plugin_loader_test.cc LIBS mixsim_sim)
 mixsim_add_test(simulation_test SOURCES sim/simulation_test.cc LIBS mixsim_sim)
+mixsim_add_test(hv_limits_test SOURCES sim/hv_limits_test.cc LIBS mixsim_sim LABELS slow)
 mixsim_add_test(cli_test SOURCES app/cli_test.cc LIBS mixsim_sim)
 add_dependencies(cli_test mixsim)
 

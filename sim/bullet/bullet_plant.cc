@@ -88,10 +88,17 @@ void BulletPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimState*
   v0.push_back(s->hv_v_mps);
   const double dt = world_.plant.physics_dt_s;
   const double lag = std::min(1.0, dt / world_.plant.hv_pedal_lag_s);
+  const HvLimits& hl = world_.hv_limits;
+  const double jerk_step = hl.jerk_max_mps3 * dt;
   for (int k = 0; k < substeps_; ++k) {
     const double v_desired_now = hv_v_desired_start + hv_a_desired * dt * (k + 1);
-    const double hv_a_wanted = hv_a_desired + kHvSpeedGain * (v_desired_now - physics_->Speed(n));
-    hv_a_lagged += (hv_a_wanted - hv_a_lagged) * lag;
+    // What the driver's foot asks of the drivetrain is held to hv.limits: the
+    // acceleration to [a_min, a_max], its change to jerk_max per second. With
+    // `hv.limits: none` both clamps are the identity (the bounds are infinite).
+    const double hv_a_wanted =
+        std::clamp(hv_a_desired + kHvSpeedGain * (v_desired_now - physics_->Speed(n)),
+                   hl.a_min_mps2, hl.a_max_mps2);
+    hv_a_lagged += std::clamp((hv_a_wanted - hv_a_lagged) * lag, -jerk_step, jerk_step);
     target[n] = hv_a_lagged;
     for (int i = 0; i <= n; ++i) {
       const Pedals pd = control_[i].Step(target[i], physics_->Speed(i), physics_->GradeRad(i), dt,

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -150,6 +151,93 @@ TEST(BulletPlant, EmergencyBrakingTravelsLikeTheKinematicPlant) {
   std::printf("[ info ] distance kinematic / bullet: av1 %.2f / %.2f m, av2 %.2f / %.2f m, hv %.2f / %.2f m\n",
               k.metrics.distance_m[0], b.metrics.distance_m[0], k.metrics.distance_m[1],
               b.metrics.distance_m[1], k.metrics.distance_m[2], b.metrics.distance_m[2]);
+}
+
+// hv.limits on the physics plant: the acceleration the Jeep's low level asks of its
+// drivetrain (the driver's lagged pedal) is held to [a_min, a_max] and to jerk_max
+// per second. A driver asking +20 m/s^2 for 1 s, then -20 m/s^2: with the pedal lag
+// lambda = dt / 0.25 s per physics step and c = jerk_max dt, the pedal moves at c per
+// step while lambda |W - L| > c, i.e. |W - L| > c / lambda = 2.5 m/s^2, then decays
+// geometrically by (1 - lambda) towards W, the clipped limit (closed form below).
+double PedalClosedForm(double l0, double w, int n) {
+  const double lambda = 1e-3 / 0.25, c = 10.0 * 1e-3, d0 = std::abs(w - l0), s = w > l0 ? 1 : -1;
+  const int n1 = d0 > c / lambda ? static_cast<int>(std::ceil((d0 - c / lambda) / c - 1e-9)) : 0;
+  if (n <= n1) return l0 + s * c * n;
+  return w - s * (d0 - c * n1) * std::pow(1.0 - lambda, n - n1);
+}
+
+TEST(BulletPlant, HvLowLevelIsHeldToTheHvLimits) {
+  constexpr const char* kWorld = R"(dt_s: 0.1
+duration_s: 3
+platoon:
+  avs: [{p0_m: 0, v0_mps: 20}, {p0_m: -12, v0_mps: 20}]
+hv:
+  p0_m: -40
+  v0_mps: 20
+  limits: {a_min_mps2: -8, a_max_mps2: 4, jerk_max_mps3: 10}
+reference: {type: steps, initial_mps: 20}
+controller: {name: acc}
+plant: {type: bullet, hv_pedal_lag_s: 0.25}
+)";
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  BulletPlant plant(w);
+  SimState s;
+  plant.Reset(&s);
+  Command cmd;
+  cmd.av_a_mps2 = {0.0, 0.0};
+  Command applied;
+  const double l_switch = PedalClosedForm(0.0, 4.0, 1000);
+  for (int k = 0; k < 20; ++k) {
+    const double wanted = k < 10 ? 20.0 : -20.0;
+    plant.Advance(cmd, DesiredMotion{s.hv_v_mps, s.hv_v_mps + 0.1 * wanted, wanted}, &s, &applied);
+    const double expected = k < 10 ? PedalClosedForm(0.0, 4.0, 100 * (k + 1))
+                                   : PedalClosedForm(l_switch, -8.0, 100 * (k - 9));
+    EXPECT_NEAR(s.low_level.hv_a_lagged_mps2, expected, 1e-9) << "step " << k;
+    // The Jeep realises at most what it is asked (a little overshoot of the PI loop aside).
+    EXPECT_LE(s.hv_a_mps2, 4.0 + 0.05) << "step " << k;
+    EXPECT_GE(s.hv_a_mps2, -8.0 - 0.05) << "step " << k;
+  }
+  EXPECT_NEAR(PedalClosedForm(0.0, 4.0, 150), 1.5, 1e-12);  // the ramp ends at |W - L| = 2.5
+}
+
+// The default hv.limits are what the Jeep preset delivers (docs/physics.md): full
+// throttle from rest peaks near a_max (engine-limited in first gear), full brake from
+// 20 m/s near a_min (tyre-limited, mu g), each over 0.1 s windows.
+TEST(BulletPlant, DefaultHvLimitsAreWhatTheJeepDelivers) {
+  const VehicleParams p = VehiclePreset("jeep_grand_cherokee");
+  const HvLimits lim;
+  double peak = 0.0;
+  {
+    PhysicsWorld w(RoadSpec{}, 1e-3);
+    w.AddVehicle(p, 0.0, 0.0);
+    double v_prev = 0.0;
+    for (int k = 1; k <= 15000; ++k) {
+      w.SetPedals(0, 1.0, 0.0);
+      w.Step();
+      if (k % 100 == 0) {
+        peak = std::max(peak, (w.Speed(0) - v_prev) / 0.1);
+        v_prev = w.Speed(0);
+      }
+    }
+  }
+  double decel = 0.0;
+  {
+    PhysicsWorld w(RoadSpec{}, 1e-3);
+    w.AddVehicle(p, 0.0, 20.0);
+    double v_prev = 20.0;
+    for (int k = 1; k <= 6000 && w.Speed(0) > 1.0; ++k) {
+      w.SetPedals(0, 0.0, 1.0);
+      w.Step();
+      if (k % 100 == 0) {
+        decel = std::min(decel, (w.Speed(0) - v_prev) / 0.1);
+        v_prev = w.Speed(0);
+      }
+    }
+  }
+  std::printf("[ info ] jeep: full-throttle peak %.3f m/s^2, full-brake peak %.3f m/s^2\n", peak, decel);
+  EXPECT_NEAR(peak, lim.a_max_mps2, 0.1 * lim.a_max_mps2);
+  EXPECT_NEAR(decel, lim.a_min_mps2, 0.1 * -lim.a_min_mps2);
+  EXPECT_NEAR(-lim.a_min_mps2, p.tyre.mu * kG, 0.05);
 }
 
 TEST(BulletPlant, LoaderRejectsPhysicsStepThatDoesNotDivideThePeriod) {
