@@ -35,7 +35,10 @@ void ExpectNear(const RunMetrics& m, const Expected& e, const std::string& what)
 }
 
 std::vector<ComparisonEntry> Compare(const std::string& world_name) {
-  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + world_name + ".yaml");
+  // hv.limits=none: the paper's human, unlimited, which these figures were taken with
+  // (with the Jeep's limits the arx_gp human no longer brakes at 22 m/s^2; issue 10).
+  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + world_name + ".yaml",
+                                {"hv.limits=none"});
   std::vector<ComparisonEntry> out;
   for (const char* c : {"nominal_mpc", "gp_mpc"}) {
     out.push_back({c, RunWorld(w.WithController(c), kPlugins).metrics});
@@ -92,7 +95,7 @@ TEST(PhysicsComparison, TestTrack) {
   EXPECT_GE(gp.min_gap_av_hv_m, 10.0);
   EXPECT_EQ(nom.collisions + gp.collisions, 0);
   EXPECT_EQ(nom.off_road_s + gp.off_road_s, 0.0);
-  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml");
+  const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml", {"hv.limits=none"});
   const std::string md = ComparisonMarkdown(w, r);
   EXPECT_NE(md.find("| controller | time below Δ [s] | min TTC [s] | max decel [m/s²] | max jerk [m/s³] | "
                     "max lateral [m] | off road [s] |"),
