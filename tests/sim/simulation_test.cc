@@ -191,9 +191,11 @@ WorldSpec EmergencyBrakingWorld(const std::vector<std::string>& sets = {}) {
 // nominal MPC. The HV cannot be kept Δ behind at these speeds (docs/reproduction.md):
 // the short horizon then loses feasibility of the AV-AV gaps at times. What must hold
 // anyway: the run completes, every failed solve is a counted fallback, nothing
-// collides, and it is reproducible to the byte.
+// collides, and it is reproducible to the byte. With hv.limits=none, the paper's
+// unlimited human: held to the Jeep's limits it brakes at 8 m/s^2, not 22, and the MPC
+// then never loses feasibility (0 failures; issue 10).
 TEST(EmergencyBraking, PaperWorldRunsThroughSolverFailuresWithoutCollision) {
-  const WorldSpec w = EmergencyBrakingWorld();
+  const WorldSpec w = EmergencyBrakingWorld({"hv.limits=none"});
   const RunResult r = RunWorld(w, kPlugins);
   auto c = Columns(r);
   EXPECT_EQ(r.metrics.steps, 1300);
