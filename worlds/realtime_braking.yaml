@@ -19,6 +19,10 @@ hv:
   # The learned ARX+GP driver (eq. 10a) with the exact GP's mean, as the paper's simulations drove
   # the HV; `{type: arx}` is eq. (2) alone. See docs/hv_model.md for how well each matches humans.
   driver: {type: arx_gp, model: ../models/hv_hitl.yaml, gp: exact, mode: mean}
+  # The paper's human has no vehicle limits (its ARX+GP asks for up to +-53 m/s^2 here): kept
+  # unlimited so this world reproduces the paper's set-up. Without this line the HV is held to
+  # the Jeep's limits (docs/worlds.md, hv.limits; docs/physics.md).
+  limits: none
 
 reference:
   type: steps

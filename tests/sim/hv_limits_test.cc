@@ -145,8 +145,10 @@ Realised FromTrajectory(const std::string& csv, double dt) {
 }
 
 std::vector<std::string> SampledHuman(int seed) {
+  // The shipped world keeps the paper's unlimited human (hv.limits: none); `{}` restores the
+  // default limits, the Jeep's.
   return {"hv.driver={type: idm, model: ../models/human_hitl.yaml, profile: sample, mode: sample}",
-          "seed=" + std::to_string(seed), "controller.name=acc"};
+          "hv.limits={}", "seed=" + std::to_string(seed), "controller.name=acc"};
 }
 
 // Issue 10: a sampled human over 100 seeds on the emergency-braking world never exceeds
