@@ -43,6 +43,7 @@ struct Problem {
   std::array<double, kDim> base;
   std::vector<int> free;
   int evaluations = 0;
+  double ridge = 0.0;  // penalty towards `base` on the free coordinates, scaled by their bound width
 };
 
 double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
@@ -50,7 +51,12 @@ double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, vo
   std::array<double, kDim> full = pb->base;
   for (std::size_t i = 0; i < pb->free.size(); ++i) full[static_cast<std::size_t>(pb->free[i])] = x[i];
   ++pb->evaluations;
-  const double l = IdmClosedLoopLoss(FromVector(full), *pb->runs, *pb->options);
+  double l = IdmClosedLoopLoss(FromVector(full), *pb->runs, *pb->options);
+  for (std::size_t i = 0; pb->ridge > 0.0 && i < pb->free.size(); ++i) {
+    const auto j = static_cast<std::size_t>(pb->free[i]);
+    const double d = (x[i] - pb->base[j]) / (kHi[j] - kLo[j]);
+    l += pb->ridge * d * d;
+  }
   return std::isfinite(l) ? l : 1e30;
 }
 
@@ -184,6 +190,7 @@ HumanModel TrainIdmModel(const std::vector<HitlRun>& runs, const IdmTrainOptions
   if (!keys.empty()) {
     for (const auto& [driver, driver_runs] : by_driver) {
       Problem pb{&driver_runs, &o, ToVector(model.pooled), keys};
+      pb.ridge = o.profile_ridge;
       double l = 0.0;
       model.profiles[driver] = FromVector(Fit(&pb, &l));
       rep.evaluations += pb.evaluations;
@@ -226,6 +233,10 @@ HumanModel TrainIdmModel(const std::vector<HitlRun>& runs, const IdmTrainOptions
                 ", xtol_rel 1e-7)";
   p.loss = "MSE_v/1.8^2 + " + FormatShortest(o.gap_weight) +
            " mean((20 ln(max(g_sim,1)/g_log))^2)/11.5^2 + 10 mean(max(0, 6 - g_sim)^2), closed loop";
+  if (o.profile_ridge > 0.0 && !o.profile_keys.empty()) {
+    p.loss += "; profiles: + " + FormatShortest(o.profile_ridge) +
+              " sum(((x - pooled) / (hi - lo))^2) over the profile keys, on the driver's runs";
+  }
   p.pooled_loss = rep.pooled_loss;
   p.profile_keys = o.profile_keys;
   p.coverage_target = o.coverage_target;

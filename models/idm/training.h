@@ -6,7 +6,8 @@
 // (the gap term on a log scale, about metres at a 20 m gap; a soft barrier before the
 // 5 m collision gap). NLopt GN_CRS2_LM (global, seeded) then LN_BOBYQA from its best.
 // Profiles: pooled on all runs; per driver (scenario<S>_driver<D>.csv), the
-// `profile_keys` refitted the same way on that driver's runs, the rest kept pooled.
+// `profile_keys` refitted the same way on that driver's runs, the rest kept pooled,
+// with a ridge penalty towards the pooled values (`profile_ridge`).
 // Sample mode: for each OU theta, sigma is bisected so that the ensemble's ±2σ band
 // covers `coverage_target` of the training speeds; the theta with the narrowest band wins.
 #pragma once
@@ -28,6 +29,10 @@ struct IdmTrainOptions {
   int local_max_eval = 3000;
   // Refitted per driver: T, s0 and a (the leave-one-run-out best, docs/hv_model.md).
   std::vector<std::string> profile_keys = {"time_gap_s", "s0_m", "a_max_mps2"};
+  // Shrinkage of a driver profile towards pooled: the profile fit minimises
+  // L + profile_ridge * sum_k ((x_k - pooled_k) / (hi_k - lo_k))^2 over the refitted keys
+  // (bounds below). 0 = the plain refit. Chosen by nested leave-one-run-out (docs/hv_model.md).
+  double profile_ridge = 2.0;
   VehicleLimits limits;
   ClosedLoopOptions protocol;
   bool calibrate_ou = true;

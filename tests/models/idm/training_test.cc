@@ -69,5 +69,28 @@ TEST(IdmTraining, IsDeterministicPerSeedAndFitsItsOwnKind) {
   EXPECT_GT(a.ou.sigma_mps2, 0.0);
 }
 
+// The ridge pulls a driver's refitted keys towards pooled: a strong one keeps the
+// profile at pooled, none lets the driver's own time gap through.
+TEST(IdmTraining, ProfileRidgeShrinksTowardsPooled) {
+  IdmParams slow, fast;
+  slow.time_gap_s = 2.0;
+  fast.time_gap_s = 0.8;
+  const std::vector<HitlRun> runs = {SyntheticRun(slow, "scenario1_driverAA.csv", 12.0),
+                                     SyntheticRun(fast, "scenario2_driverBB.csv", 15.0)};
+  IdmTrainOptions o = SmallOptions(5);
+  o.calibrate_ou = false;
+  o.profile_keys = {"time_gap_s"};
+  auto spread = [&](double ridge) {
+    o.profile_ridge = ridge;
+    const HumanModel m = TrainIdmModel(runs, o);
+    return std::abs(m.profiles.at("AA").time_gap_s - m.pooled.time_gap_s) +
+           std::abs(m.profiles.at("BB").time_gap_s - m.pooled.time_gap_s);
+  };
+  const double free_fit = spread(0.0), shrunk = spread(2.0), pinned = spread(1e6);
+  EXPECT_GT(free_fit, 0.5);
+  EXPECT_LT(shrunk, free_fit);
+  EXPECT_LT(pinned, 1e-3);
+}
+
 }  // namespace
 }  // namespace mixsim
