@@ -8,6 +8,7 @@ add_library(mixsim_common STATIC
   yaml_params.cc
   csv.cc
   format.cc
+  text_file.cc
   sha256.cc
   run_files.cc
 )

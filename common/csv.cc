@@ -3,9 +3,9 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
+
+#include "common/text_file.h"
 
 namespace mixsim {
 namespace {
@@ -30,11 +30,7 @@ CsvTable CsvTable::Read(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigError(SourceMark{path, 0, 0}, "", "expected a CSV file, got a directory");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot read the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return Parse(ss.str(), path);
+  return Parse(ReadTextFile(path, "cannot read the file"), path);
 }
 
 CsvTable CsvTable::Parse(std::string text, std::string source) {

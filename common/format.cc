@@ -27,4 +27,13 @@ std::string FormatFixed(double v, int decimals) {
   return s;
 }
 
+std::string QuoteYaml(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 }  // namespace mixsim

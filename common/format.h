@@ -13,4 +13,7 @@ std::string FormatShortest(double v);
 // for the non-finite; "-0.00" is printed as "0.00". Locale-independent.
 std::string FormatFixed(double v, int decimals);
 
+// `s` as a double-quoted YAML (and JSON-compatible) scalar: '"' and '\\' escaped.
+std::string QuoteYaml(const std::string& s);
+
 }  // namespace mixsim

@@ -1,6 +1,6 @@
 mixsim_add_test(arx_test SOURCES models/arx_test.cc LIBS mixsim_models)
 # common/: one test per source file.
-foreach(t error params yaml_params csv format sha256)
+foreach(t error params yaml_params csv format sha256 text_file)
   mixsim_add_test(${t}_test SOURCES common/${t}_test.cc LIBS mixsim_common)
 endforeach()
 # controllers/mpc/: one test per source file, sharing tests/controllers/mpc/fixtures.h.

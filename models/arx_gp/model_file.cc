@@ -14,21 +14,13 @@
 
 #include "common/error.h"
 #include "common/format.h"
+#include "common/text_file.h"
 
 namespace mixsim {
 
 // ---------------------------------------------------------------- writing
 
 namespace {
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 template <typename Vec>
 std::string Flow(const Vec& v) {
@@ -63,7 +55,7 @@ std::string HvModelToYaml(const HvModel& model) {
   o << "  fitc_log_marginal_likelihood: " << FormatShortest(p.fitc_log_marginal_likelihood) << "\n";
   o << "  runs:" << (p.runs.empty() ? " []" : "") << "\n";
   for (const HvModelRun& r : p.runs) {
-    o << "    - {file: " << Quoted(r.file) << ", rows_in_file: " << r.rows_in_file
+    o << "    - {file: " << QuoteYaml(r.file) << ", rows_in_file: " << r.rows_in_file
       << ", rows_used: " << r.rows_used << ", pairs: " << r.pairs
       << ", cut_at_collision: " << (r.cut_at_collision ? "true" : "false") << "}\n";
   }
@@ -354,10 +346,7 @@ HvModel HvModelFromYaml(std::string_view yaml, const std::string& source) {
 }
 
 HvModel ReadHvModel(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return HvModelFromYaml(text.str(), path);
+  const std::string text = ReadTextFile(path, "cannot open the model file");
+  return HvModelFromYaml(text, path);
 }
 }  // namespace mixsim

@@ -7,20 +7,12 @@
 
 #include "common/error.h"
 #include "common/format.h"
+#include "common/text_file.h"
 #include "common/yaml_params.h"
 #include "models/idm/idm_params_io.h"
 
 namespace mixsim {
 namespace {
-
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 // A nested map of `parent` (already declared used by the caller), read strictly.
 Params Child(const YAML::Node& parent, const std::string& key, const std::string& path,
@@ -68,8 +60,8 @@ std::string HumanModelToYaml(const HumanModel& m) {
     << ", ou_sigma_mps2: " << FormatShortest(m.ou.sigma_mps2) << "}\n";
   o << "provenance:\n";
   o << "  seed: " << p.seed << "\n";
-  o << "  algorithm: " << Quoted(p.algorithm) << "\n";
-  o << "  loss: " << Quoted(p.loss) << "\n";
+  o << "  algorithm: " << QuoteYaml(p.algorithm) << "\n";
+  o << "  loss: " << QuoteYaml(p.loss) << "\n";
   o << "  pooled_loss: " << FormatShortest(p.pooled_loss) << "\n";
   o << "  profile_keys: [";
   for (std::size_t i = 0; i < p.profile_keys.size(); ++i) o << (i ? ", " : "") << p.profile_keys[i];
@@ -79,7 +71,7 @@ std::string HumanModelToYaml(const HumanModel& m) {
   o << "  ensemble_members: " << p.ensemble_members << "\n";
   o << "  runs:" << (p.runs.empty() ? " []" : "") << "\n";
   for (const HumanModelRun& r : p.runs) {
-    o << "    - {file: " << Quoted(r.file) << ", driver: " << Quoted(r.driver)
+    o << "    - {file: " << QuoteYaml(r.file) << ", driver: " << QuoteYaml(r.driver)
       << ", rows_in_file: " << r.rows_in_file << ", rows_used: " << r.rows_used
       << ", cut_at_collision: " << (r.cut_at_collision ? "true" : "false") << "}\n";
   }
@@ -197,21 +189,15 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) 
 }
 
 HumanModel ReadHumanModel(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the model file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return HumanModelFromYaml(text.str(), path);
+  const std::string text = ReadTextFile(path, "cannot open the model file");
+  return HumanModelFromYaml(text, path);
 }
 
 std::optional<std::string> ModelFileFormat(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot open the model file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadTextFile(path, "cannot open the model file");
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(SourceMark{path, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
   }

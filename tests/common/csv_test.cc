@@ -1,5 +1,4 @@
 #include "common/csv.h"
-#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +8,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+
+#include "tests/testing/error_of.h"
 
 namespace mixsim {
 namespace {

@@ -1,33 +1,20 @@
 #include "common/params.h"
-#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
+
+#include "tests/testing/error_of.h"
+#include "tests/testing/param_entries.h"
 
 namespace mixsim {
 namespace {
 
-ParamEntry Scalar(const std::string& key, const std::string& value, int line) {
-  ParamEntry e;
-  e.key = key;
-  e.values = {value};
-  e.mark = SourceMark{"w.yaml", line, 20};
-  e.key_mark = SourceMark{"w.yaml", line, 5};
-  return e;
-}
-
-Params Make(std::vector<ParamEntry> entries) {
-  Params p;
-  p.key_path = "controller.params";
-  p.mark = SourceMark{"w.yaml", 3, 3};
-  p.entries = std::move(entries);
-  return p;
-}
-
 using test_support::ErrorOf;
+using test_support::ParamsOf;
+using test_support::ScalarParam;
 
 TEST(ParamReader, ReadsValuesAndDefaults) {
-  const Params p = Make({Scalar("horizon_steps", "12", 4), Scalar("q_ref", "2.5", 5),
-                         Scalar("on", "true", 6)});
+  const Params p = ParamsOf({ScalarParam("horizon_steps", "12", 4), ScalarParam("q_ref", "2.5", 5),
+                         ScalarParam("on", "true", 6)});
   ParamReader r(p);
   EXPECT_EQ(r.Int("horizon_steps", 6, 1), 12);
   EXPECT_DOUBLE_EQ(r.Double("q_ref", 5.0, 0.0), 2.5);
@@ -37,8 +24,8 @@ TEST(ParamReader, ReadsValuesAndDefaults) {
 }
 
 TEST(ParamReader, ExactMessages) {
-  const Params p = Make({Scalar("horizon_steps", "0", 4), Scalar("q_ref", "abc", 5),
-                         Scalar("mode", "fast", 6), Scalar("horizn", "3", 7)});
+  const Params p = ParamsOf({ScalarParam("horizon_steps", "0", 4), ScalarParam("q_ref", "abc", 5),
+                         ScalarParam("mode", "fast", 6), ScalarParam("horizn", "3", 7)});
   EXPECT_EQ(ErrorOf([&] { ParamReader(p).Int("horizon_steps", 6, 1); }),
             "w.yaml:4:20: controller.params.horizon_steps: expected an integer >= 1, got 0");
   EXPECT_EQ(ErrorOf([&] { ParamReader(p).Double("q_ref", 5.0, 0.0); }),
@@ -72,7 +59,7 @@ TEST(ParamReader, Lists) {
   l.kind = ParamKind::kList;
   l.values = {"1", "2", "x"};
   l.mark = SourceMark{"w.yaml", 9, 10};
-  const Params p = Make({l});
+  const Params p = ParamsOf({l});
   EXPECT_EQ(ErrorOf([&] { ParamReader(p).Doubles("arx_c", {}, 4); }),
             "w.yaml:9:10: controller.params.arx_c: expected a list of 4 numbers, got 3");
   EXPECT_EQ(ErrorOf([&] { ParamReader(p).Doubles("arx_c", {}); }),

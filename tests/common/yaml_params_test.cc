@@ -1,10 +1,11 @@
 #include "common/yaml_params.h"
-#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <string>
+
+#include "tests/testing/error_of.h"
 
 namespace mixsim {
 namespace {

@@ -5,28 +5,15 @@
 
 #include <string>
 
-#include "common/yaml_params.h"
 #include "models/arx/driver_type.h"
 #include "models/arx_gp/driver_type.h"
+#include "tests/models/driver_spec_yaml.h"
 
 namespace mixsim {
 namespace {
 
-DriverSpec Read(const std::string& yaml) {
-  YamlSource src;
-  src.file = "w.yaml";
-  src.base_dir = std::string(MIXSIM_SOURCE_DIR) + "/worlds";
-  return ReadDriverSpec(MapToParams(YAML::Load(yaml), "hv.driver", src));
-}
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+DriverSpec Read(const std::string& yaml) { return test_support::ReadDriverYaml(yaml); }
+std::string ErrorOf(const std::string& yaml) { return test_support::DriverYamlError(yaml); }
 
 TEST(DriverFactory, TheTableNamesEveryType) {
   std::vector<std::string> names;

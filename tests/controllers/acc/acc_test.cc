@@ -1,31 +1,19 @@
 #include "controllers/acc/acc.h"
-#include "tests/testing/error_of.h"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <string>
 
+#include "tests/testing/error_of.h"
+#include "tests/testing/param_entries.h"
+
 namespace mixsim {
 namespace {
 
-ParamEntry Scalar(const std::string& key, const std::string& value, int line) {
-  ParamEntry e;
-  e.key = key;
-  e.values = {value};
-  e.mark = SourceMark{"w.yaml", line, 20};
-  e.key_mark = SourceMark{"w.yaml", line, 5};
-  return e;
-}
-
-Params Make(std::vector<ParamEntry> entries) {
-  Params p;
-  p.mark = SourceMark{"w.yaml", 3, 3};
-  p.entries = std::move(entries);
-  return p;
-}
-
 using test_support::ErrorOf;
+using test_support::ParamsOf;
+using test_support::ScalarParam;
 
 ControllerContext TwoAvs() {
   ControllerContext ctx;
@@ -44,7 +32,7 @@ Observation At(double v_ref, double v0, double v1, double gap_m) {
 }
 
 TEST(Acc, LeaderTracksTheReferenceAndFollowerKeepsTheTimeGap) {
-  const auto acc = CreateAcc(TwoAvs(), Make({}));
+  const auto acc = CreateAcc(TwoAvs(), ParamsOf({}));
   Command cmd;
   Diagnostics diag;
   acc->Step(At(20.0, 18.0, 17.0, 30.0), &cmd, &diag);
@@ -56,7 +44,7 @@ TEST(Acc, LeaderTracksTheReferenceAndFollowerKeepsTheTimeGap) {
 }
 
 TEST(Acc, CommandsAreClippedToTheLimits) {
-  const auto acc = CreateAcc(TwoAvs(), Make({}));
+  const auto acc = CreateAcc(TwoAvs(), ParamsOf({}));
   Command cmd;
   Diagnostics diag;
   acc->Step(At(0.0, 30.0, 30.0, 2.0), &cmd, &diag);
@@ -67,23 +55,23 @@ TEST(Acc, CommandsAreClippedToTheLimits) {
 TEST(Acc, StandstillGapDefaultsToDeltaWhenLarger) {
   ControllerContext ctx = TwoAvs();
   ctx.delta_m = 15.0;
-  EXPECT_DOUBLE_EQ(ReadAccConfig(ctx, Make({})).standstill_m, 15.0);
-  EXPECT_DOUBLE_EQ(ReadAccConfig(TwoAvs(), Make({})).standstill_m, 12.0);
-  EXPECT_DOUBLE_EQ(ReadAccConfig(ctx, Make({Scalar("standstill_m", "3", 4)})).standstill_m, 3.0);
+  EXPECT_DOUBLE_EQ(ReadAccConfig(ctx, ParamsOf({})).standstill_m, 15.0);
+  EXPECT_DOUBLE_EQ(ReadAccConfig(TwoAvs(), ParamsOf({})).standstill_m, 12.0);
+  EXPECT_DOUBLE_EQ(ReadAccConfig(ctx, ParamsOf({ScalarParam("standstill_m", "3", 4)})).standstill_m, 3.0);
 }
 
 TEST(Acc, ExactParameterErrors) {
-  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), Make({Scalar("k_ref", "0", 4)})); }),
+  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), ParamsOf({ScalarParam("k_ref", "0", 4)})); }),
             "w.yaml:4:20: controller.params.k_ref: expected a number > 0, got 0");
-  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), Make({Scalar("time_gap_s", "-1", 5)})); }),
+  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), ParamsOf({ScalarParam("time_gap_s", "-1", 5)})); }),
             "w.yaml:5:20: controller.params.time_gap_s: expected a number >= 0, got -1");
-  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), Make({Scalar("time_gap", "1", 6)})); }),
+  EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), ParamsOf({ScalarParam("time_gap", "1", 6)})); }),
             "w.yaml:6:5: controller.params.time_gap: unknown key; expected one of time_gap_s, "
             "standstill_m, k_gap, k_speed, k_ref, got 'time_gap'");
 }
 
 TEST(Acc, ResetThenStepGivesTheSameCommand) {
-  const auto acc = CreateAcc(TwoAvs(), Make({}));
+  const auto acc = CreateAcc(TwoAvs(), ParamsOf({}));
   Command a, b;
   Diagnostics d;
   acc->Step(At(20.0, 18.0, 17.0, 30.0), &a, &d);

@@ -6,27 +6,14 @@
 #include <set>
 #include <string>
 
-#include "common/yaml_params.h"
+#include "tests/models/driver_spec_yaml.h"
 #include "models/closed_loop.h"
 
 namespace mixsim {
 namespace {
 
-DriverSpec Read(const std::string& yaml) {
-  YamlSource src;
-  src.file = "w.yaml";
-  src.base_dir = std::string(MIXSIM_SOURCE_DIR) + "/worlds";
-  return ReadDriverSpec(MapToParams(YAML::Load(yaml), "hv.driver", src));
-}
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    Read(yaml);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+DriverSpec Read(const std::string& yaml) { return test_support::ReadDriverYaml(yaml); }
+std::string ErrorOf(const std::string& yaml) { return test_support::DriverYamlError(yaml); }
 
 TEST(IdmDriverType, ReadsInlineParameters) {
   const DriverSpec d = Read("{type: idm, v0_mps: 30, time_gap_s: 1.5, s0_m: 2, reaction_s: 0.5, mode: sample}");
