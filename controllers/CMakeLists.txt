@@ -1,7 +1,7 @@
 # The plugin interface and the helpers every plugin links statically.
 add_library(mixsim_controller_api STATIC api/controller.cc)
 target_include_directories(mixsim_controller_api PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mixsim_controller_api PUBLIC mixsim_common)
+target_link_libraries(mixsim_controller_api PUBLIC mixsim_common mixsim_models)
 add_library(mixsim::controller_api ALIAS mixsim_controller_api)
 
 add_subdirectory(mpc)          # shared MPC core (static), used by nominal_mpc and gp_mpc

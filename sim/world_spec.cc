@@ -42,6 +42,11 @@ ControllerContext WorldSpec::MakeControllerContext() const {
   ctx.dt_s = dt_s;
   ctx.delta_m = delta_m;
   ctx.limits = limits;
+  for (const VehicleSpec& av : avs) ctx.av_length_m.push_back(av.length_m);
+  ctx.hv.driver = driver;
+  ctx.hv.length_m = hv.length_m;
+  ctx.hv.a_min_mps2 = hv_limits.a_min_mps2;
+  ctx.hv.a_max_mps2 = hv_limits.a_max_mps2;
   ctx.seed = seed;
   return ctx;
 }

@@ -10,6 +10,7 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kMaxIterations: return "max_iterations";
     case SolveStatus::kFailed: return "failed";
+    case SolveStatus::kSolvedWithSlack: return "solved_with_slack";
   }
   return "unknown";
 }

@@ -21,10 +21,11 @@
 #include <vector>
 
 #include "common/params.h"
+#include "models/driver_factory.h"
 
 namespace mixsim {
 
-inline constexpr std::uint32_t kControllerApiVersion = 2;
+inline constexpr std::uint32_t kControllerApiVersion = 3;
 
 struct VehicleLimits {
   double v_min_mps = 0.0;
@@ -33,12 +34,24 @@ struct VehicleLimits {
   double a_max_mps2 = 4.0;
 };
 
+// The human-driven vehicle behind the platoon, as the world defines it: a controller
+// that predicts the human may build its own copy of the driver (models/driver_factory.h).
+struct HvInfo {
+  DriverSpec driver = DefaultDriverSpec();  // hv.driver of the world
+  double length_m = 4.9;                    // bumper to bumper
+  // What the HV's vehicle delivers (hv.limits); +-infinity for `limits: none`.
+  double a_min_mps2 = -8.8;
+  double a_max_mps2 = 4.9;
+};
+
 // Fixed for the whole run; given once, when the controller is created.
 struct ControllerContext {
   int num_avs = 2;          // N_a, leader first
   double dt_s = 0.1;        // control period T
   double delta_m = 10.0;    // minimum gap Δ between consecutive vehicles (positions)
   VehicleLimits limits;     // shared by every AV
+  std::vector<double> av_length_m;  // N_a, bumper to bumper (empty: 4.9 m each)
+  HvInfo hv;
   std::uint64_t seed = 0;
 };
 
@@ -57,6 +70,10 @@ struct Observation {
   std::array<double, 4> last_av_v_hist_mps{};  // v^{N_a}_k .. v^{N_a}_{k-3}
   // Lead reference speed at steps k+1 .. k+P, P = Controller::PreviewSteps().
   std::vector<double> v_ref_mps;
+  // The leader's hard speed limit at steps k+1 .. k+P (reference.limit in the world:
+  // an obstacle, a stop line, a speed ceiling), already shaped by the AV braking limit
+  // so that a leader below it can always stay below it. Empty when the world sets none.
+  std::vector<double> v_limit_mps;
 };
 
 struct Command {
@@ -71,12 +88,15 @@ enum class SolveStatus : int {
   kInfeasible = 3,
   kMaxIterations = 4,
   kFailed = 5,         // any other solver error
+  // Solved, but the plan needed AV-HV gap slack above the controller's tolerance:
+  // the soft constraint (17g) could not be met, so the plan is the best compromise.
+  kSolvedWithSlack = 6,
 };
 
 const char* ToString(SolveStatus status);
 inline bool IsSuccess(SolveStatus s) {
   return s == SolveStatus::kNoSolver || s == SolveStatus::kOptimal ||
-         s == SolveStatus::kAcceptable;
+         s == SolveStatus::kAcceptable || s == SolveStatus::kSolvedWithSlack;
 }
 
 struct Diagnostics {
