@@ -50,12 +50,30 @@ DriverSpec DefaultDriverSpec() {
   return DriverSpec{"arx", Find("arx")->read(&r)};
 }
 
-std::unique_ptr<const DriverModel> MakeDriver(const DriverSpec& spec, std::uint64_t seed) {
+namespace {
+
+const DriverType& Checked(const DriverSpec& spec) {
   const DriverType* t = Find(spec.type);
   if (t == nullptr || !spec.config) {
     throw std::invalid_argument("MakeDriver: no driver type '" + spec.type + "' with a config");
   }
-  return t->make(*spec.config, seed);
+  return *t;
+}
+
+}  // namespace
+
+std::unique_ptr<const DriverModel> MakeDriver(const DriverSpec& spec, std::uint64_t seed) {
+  return Checked(spec).make(*spec.config, seed);
+}
+
+std::unique_ptr<const DriverModel> MakeMeanDriver(const DriverSpec& spec, std::uint64_t seed) {
+  const DriverType& t = Checked(spec);
+  return t.make_mean ? t.make_mean(*spec.config, seed) : t.make(*spec.config, seed);
+}
+
+AccelDisturbance DriverDisturbance(const DriverSpec& spec) {
+  const DriverType& t = Checked(spec);
+  return t.disturbance ? t.disturbance(*spec.config) : AccelDisturbance{};
 }
 
 }  // namespace mixsim

@@ -37,6 +37,12 @@ struct DriverType {
   std::shared_ptr<const DriverConfig> (*read)(ParamReader* reader);
   // `seed`: the world's, for a driver with a random stream.
   std::unique_ptr<const DriverModel> (*make)(const DriverConfig& config, std::uint64_t seed);
+  // Optional, for controllers that predict the human (controllers/mpc/hv_predictor.h):
+  // the driver's mean behaviour (its random part off; for a sampled profile, the pooled
+  // one, since a controller cannot know which human it follows), and that random part.
+  // Null: `make` is already deterministic, and there is no disturbance.
+  std::unique_ptr<const DriverModel> (*make_mean)(const DriverConfig& config, std::uint64_t seed) = nullptr;
+  AccelDisturbance (*disturbance)(const DriverConfig& config) = nullptr;
 };
 
 // The table, in the order docs/worlds.md lists the types.
@@ -50,5 +56,8 @@ DriverSpec ReadDriverSpec(const Params& params);
 DriverSpec DefaultDriverSpec();
 
 std::unique_ptr<const DriverModel> MakeDriver(const DriverSpec& spec, std::uint64_t seed);
+// The type's make_mean and disturbance, or make and no disturbance.
+std::unique_ptr<const DriverModel> MakeMeanDriver(const DriverSpec& spec, std::uint64_t seed);
+AccelDisturbance DriverDisturbance(const DriverSpec& spec);
 
 }  // namespace mixsim

@@ -10,8 +10,8 @@ namespace mixsim {
 
 GpMpc::GpMpc(const ControllerContext& ctx, const MpcConfig& mpc, const GpMpcConfig& cfg,
              std::shared_ptr<const HvModel> model)
-    : ctx_(ctx), cfg_(cfg), model_(std::move(model)), ws_(model_->MakeWorkspace(cfg.gp)),
-      mpc_(ctx, mpc) {
+    : ctx_(ctx), cfg_(cfg), model_(std::move(model)),
+      ws_(model_ ? model_->MakeWorkspace(cfg.gp) : GpWorkspace{}), mpc_(ctx, mpc) {
   const int n = mpc.horizon_steps;
   hv_.mean_offset_mps.assign(n, 0.0);
   hv_.variance_m2ps2.assign(n, 0.0);
@@ -47,6 +47,10 @@ void GpMpc::InputsAt(const Observation& obs, int j, double* v_hv, double* v_av) 
 }
 
 void GpMpc::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
+  if (!model_) {  // hv_prediction: driver: the MPC predicts with the driver's mean and variance
+    mpc_.Step(obs, hv_, cmd, diag);
+    return;
+  }
   const int n = mpc_.horizon_steps();
   // (17d)/(17e) at step i use the GP at i - 1: i = 0 takes the measured k - 1, the
   // others the previous plan shifted to this step (Sec. V-D: one GP evaluation per
@@ -72,11 +76,22 @@ std::unique_ptr<Controller> CreateGpMpc(const ControllerContext& ctx, const Para
   const bool own_arx = r.Has("arx_c") || r.Has("arx_b");
   MpcConfig mpc = ReadMpcConfig(&r);
   GpMpcConfig cfg;
+  cfg.p_def = r.Double("p_def", cfg.p_def, 0.5, 0.999999);
+  if (cfg.p_def <= 0.5) r.Fail("p_def", "expected a probability in (0.5, 1), got 0.5");
+  if (mpc.hv_prediction == HvPredictionKind::kDriver) {
+    // The world's driver predicts the HV; its disturbance is the variance (hv_predictor.h).
+    for (const char* key : {"model", "gp"}) {
+      if (r.Has(key)) {
+        r.Fail(key, "only with hv_prediction: arx (the paper's ARX+GP); with hv_prediction: driver the "
+                    "world's hv.driver predicts the HV");
+      }
+    }
+    r.Finish();
+    return std::make_unique<GpMpc>(ctx, mpc, cfg, nullptr);
+  }
   r.Require("model", "the path of a model file written by mixsim train, e.g. ../models/hv_hitl.yaml");
   cfg.model_path = r.Path("model", "");
   cfg.gp = *ParseGpKind(r.Choice("gp", "fitc", {"fitc", "exact"}));
-  cfg.p_def = r.Double("p_def", cfg.p_def, 0.5, 0.999999);
-  if (cfg.p_def <= 0.5) r.Fail("p_def", "expected a probability in (0.5, 1), got 0.5");
   r.Finish();
   auto model = std::make_shared<const HvModel>(ReadHvModel(cfg.model_path));
   if (!own_arx) {

@@ -22,6 +22,7 @@ struct GpMpcConfig {
 
 class GpMpc final : public Controller {
  public:
+  // `model` null: hv_prediction: driver (no GP; the driver's disturbance is the variance).
   GpMpc(const ControllerContext& ctx, const MpcConfig& mpc, const GpMpcConfig& cfg,
         std::shared_ptr<const HvModel> model);
   int PreviewSteps() const override { return mpc_.horizon_steps(); }

@@ -77,6 +77,13 @@ CondensedQp::CondensedQp(const QpStructure& full, int num_free)
     const int next = row_of_y[full.var_next[nz_ + bounded_y_[k]] - nz_];
     s_.con_next[num_ineq_ + k] = next >= 0 ? next : num_ineq_ + k;
   }
+  const RowMajor jc(s_.jacobian);
+  for (const VaryingEntry& e : full.varying) {
+    if (e.row < ny_ || e.col >= nz_) throw std::logic_error("CondensedQp: a varying entry outside the inequality rows or free columns");
+    const double condensed = jc.coeff(e.row - ny_, e.col);
+    s_.varying.push_back(VaryingEntry{e.row - ny_, e.col, condensed});
+    varying_offset_.push_back(condensed - e.base);
+  }
   y0_.resize(ny_);
   w_.resize(full.num_vars);
 }
@@ -103,6 +110,10 @@ void CondensedQp::Update(const QpData& full, QpData* c) {
     const int j = bounded_y_[k];
     c->c_lower[num_ineq_ + k] = full.x_lower[nz_ + j] - y0_[j];
     c->c_upper[num_ineq_ + k] = full.x_upper[nz_ + j] - y0_[j];
+  }
+  c->varying_values.resize(varying_offset_.size());
+  for (size_t k = 0; k < varying_offset_.size() && k < full.varying_values.size(); ++k) {
+    c->varying_values[k] = full.varying_values[k] + varying_offset_[k];
   }
 }
 

@@ -43,12 +43,31 @@ bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const
       v[av] += ctx.dt_s * accel_mps2[av * horizon + offset + i - 1];
       if (v[av] < lim.v_min_mps - tol || v[av] > lim.v_max_mps + tol) return false;
     }
+    if (static_cast<int>(obs.v_limit_mps.size()) >= i && v[0] > obs.v_limit_mps[i - 1] + tol) return false;
     if (i < cfg.gap_from_step) continue;
     for (int av = 1; av < na; ++av) {  // (17f)
       if (p[av - 1] - p[av] < ctx.delta_m - tol) return false;
     }
   }
   return true;
+}
+
+std::vector<double> ShiftedPlanThenBraking(const ControllerContext& ctx, const Observation& obs,
+                                           const std::vector<double>& accel_mps2, int horizon, int offset) {
+  const int na = ctx.num_avs;
+  const VehicleLimits& lim = ctx.limits;
+  std::vector<double> out(static_cast<size_t>(na) * horizon, 0.0);
+  for (int av = 0; av < na; ++av) {
+    double v = obs.av_v_mps[av];
+    for (int i = 0; i < horizon; ++i) {
+      const int m = offset + i;
+      double a = m < horizon ? accel_mps2[av * horizon + m] : std::max(lim.a_min_mps2, (lim.v_min_mps - v) / ctx.dt_s);
+      if (m >= horizon) a = std::min(a, 0.0);
+      out[av * horizon + i] = a;
+      v += ctx.dt_s * a;
+    }
+  }
+  return out;
 }
 
 std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcConfig& cfg,
@@ -83,6 +102,9 @@ std::vector<double> GapKeepingCommand(const ControllerContext& ctx, const MpcCon
   const double hv_gap = p[last] - obs.hv_p_m;
   const bool hv_close = hv_gap < ctx.delta_m + kHvCloseHeadway_s * std::max(0.0, obs.hv_v_mps);
   const double v_ref = obs.v_ref_mps.empty() ? v[0] : obs.v_ref_mps[0];
+  if (!obs.v_limit_mps.empty()) {  // the leader's hard limit (an emergency) comes first
+    hi[0] = std::max(lo[0], std::min(hi[0], (obs.v_limit_mps[0] - v[0]) / ctx.dt_s));
+  }
   a[0] = kRefGain * (v_ref - v[0]);
   if (hv_close) a[0] = std::max(a[0], -cfg.fallback_brake_mps2);
   a[0] = std::clamp(a[0], lo[0], hi[0]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 #include <string>
 
 #include <time.h>
@@ -70,12 +71,23 @@ Triplets ToTriplets(const SparseMatrix& m, bool lower_only) {
 class QpTnlp final : public Ipopt::TNLP {
  public:
   explicit QpTnlp(const QpStructure& s)
-      : s_(s), h_(ToTriplets(s.hessian, true)), a_(ToTriplets(s.jacobian, false)) {}
+      : s_(s), h_(ToTriplets(s.hessian, true)), a_(ToTriplets(s.jacobian, false)), a_val_(a_.val) {
+    for (const VaryingEntry& e : s.varying) {
+      size_t k = 0;
+      while (k < a_.val.size() && !(a_.row[k] == e.row && a_.col[k] == e.col)) ++k;
+      if (k == a_.val.size()) throw std::logic_error("QpTnlp: a varying entry is not in the jacobian");
+      varying_at_.push_back(k);
+    }
+  }
 
   void Prepare(const QpData* data, const QpIterate* start, QpResult* result) {
     data_ = data;
     start_ = start;
     result_ = result;
+    if (data == nullptr) return;
+    for (size_t k = 0; k < varying_at_.size() && k < data->varying_values.size(); ++k) {
+      a_val_[varying_at_[k]] = data->varying_values[k];
+    }
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -140,7 +152,7 @@ class QpTnlp final : public Ipopt::TNLP {
 
   bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
     std::fill(g, g + m, 0.0);
-    for (size_t k = 0; k < a_.val.size(); ++k) g[a_.row[k]] += a_.val[k] * x[a_.col[k]];
+    for (size_t k = 0; k < a_val_.size(); ++k) g[a_.row[k]] += a_val_[k] * x[a_.col[k]];
     return true;
   }
 
@@ -150,7 +162,7 @@ class QpTnlp final : public Ipopt::TNLP {
       std::copy(a_.row.begin(), a_.row.end(), iRow);
       std::copy(a_.col.begin(), a_.col.end(), jCol);
     } else {
-      std::copy(a_.val.begin(), a_.val.end(), values);
+      std::copy(a_val_.begin(), a_val_.end(), values);
     }
     return true;
   }
@@ -191,6 +203,8 @@ class QpTnlp final : public Ipopt::TNLP {
   const QpStructure& s_;
   const Triplets h_;
   const Triplets a_;
+  std::vector<double> a_val_;        // a_'s values with this solve's varying entries
+  std::vector<size_t> varying_at_;   // where each QpStructure::varying entry sits in a_
   std::vector<double> hx_;
   const QpData* data_ = nullptr;
   const QpIterate* start_ = nullptr;
@@ -248,7 +262,9 @@ IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions
   // A QP: Ipopt evaluates H and A once per solve and skips its nonlinear safeguards.
   o.SetStringValue("hessian_constant", "yes");
   o.SetStringValue("jac_c_constant", "yes");
-  o.SetStringValue("jac_d_constant", "yes");
+  // Inequality rows with per-step values (qp.h, VaryingEntry) are constant within a
+  // solve but not across solves; Ipopt is not told they are constant then.
+  o.SetStringValue("jac_d_constant", structure.varying.empty() ? "yes" : "no");
   o.SetStringValue("mehrotra_algorithm", "no");  // crashes in 3.11.9's restoration phase
   // MUMPS 5.5 costs ~70 us per call whatever the size (it recomputes its memory
   // needs on every call), so the solve count is the price: skip the one

@@ -20,6 +20,8 @@ const char* ToString(QpFormulation f) {
   }
 }
 
+const char* ToString(HvPredictionKind p) { return p == HvPredictionKind::kArx ? "arx" : "driver"; }
+
 MpcConfig ReadMpcConfig(ParamReader* r) {
   MpcConfig c;
   c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1));
@@ -31,6 +33,10 @@ MpcConfig ReadMpcConfig(ParamReader* r) {
   c.q_da = r->Double("q_da", c.q_da, 0.0);
   c.slack_weight = r->PositiveDouble("slack_weight", c.slack_weight);
   c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1));
+  c.slack_tolerance_m = r->Double("slack_tolerance_m", c.slack_tolerance_m, 0.0);
+  c.terminal_safe_stop = r->Bool("terminal_safe_stop", c.terminal_safe_stop);
+  c.hv_prediction = r->Choice("hv_prediction", "driver", {"driver", "arx"}) == "arx" ? HvPredictionKind::kArx
+                                                                                   : HvPredictionKind::kDriver;
   c.tol = r->PositiveDouble("tol", c.tol);
   c.max_iter = static_cast<int>(r->Int("max_iter", c.max_iter, 1, 100000));
   c.warm_start = r->Bool("warm_start", c.warm_start);

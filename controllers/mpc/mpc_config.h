@@ -17,6 +17,12 @@ enum class QpFormulation {
   kCondensed,  // states substituted out: accelerations and slacks only
 };
 
+// How the MPC predicts the HV (17c)-(17e).
+enum class HvPredictionKind {
+  kArx,     // the paper's: eq. (2) on the planned last-AV speeds (+ gp_mpc's GP terms)
+  kDriver,  // the world's driver model, linearised along the previous plan (hv_predictor.h)
+};
+
 // Measured with mpc_bench (emergency braking, N_a = 2..10): condensed is ~30 %
 // faster at N = 6, even at N = 20, and 2.5x slower at N = 50, where its dense
 // per-vehicle blocks make MUMPS' fronts large.
@@ -40,6 +46,14 @@ struct MpcConfig {
   // First predicted step i with gap constraints (17f)/(17g); p_1 is fixed by the
   // measured state, so i = 1 can only make the problem infeasible.
   int gap_from_step = 2;
+  // A solve whose plan needs more AV-HV slack than this is SolveStatus::kSolvedWithSlack.
+  double slack_tolerance_m = 0.01;
+  // Terminal safe-stopping rows v_{n,N} <= v_{n-1,N} for every follower: with (17f) at
+  // step N they make the shifted plan plus one step of full braking feasible at the
+  // next step, so a solve that succeeded is never followed by an infeasible one
+  // (controllers/README.md, "Recursive feasibility"). The paper has none.
+  bool terminal_safe_stop = true;
+  HvPredictionKind hv_prediction = HvPredictionKind::kDriver;
   double tol = 1e-6;       // Ipopt tol
   int max_iter = 100;      // Ipopt max_iter
   bool warm_start = true;  // start from the previous solution (held or shifted)
@@ -64,5 +78,6 @@ struct MpcConfig {
 MpcConfig ReadMpcConfig(ParamReader* reader);
 
 const char* ToString(QpFormulation f);
+const char* ToString(HvPredictionKind p);
 
 }  // namespace mixsim

@@ -35,6 +35,9 @@ PlatoonMpc::PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg)
     solved = &condensed_->structure();
   }
   solver_ = std::make_unique<IpoptQpSolver>(*solved, SolverOptions(cfg));
+  if (cfg.hv_prediction == HvPredictionKind::kDriver) {
+    predictor_ = std::make_unique<HvPredictor>(ctx, cfg.horizon_steps);
+  }
   x_full_.assign(qp_.structure().num_vars, 0.0);
 }
 
@@ -51,6 +54,17 @@ void PlatoonMpc::Reset() {
   plan_ = MpcPlan{};
   has_plan_ = false;
   plan_age_ = 0;
+  if (predictor_) predictor_->Reset();
+  driver_hv_ = HvCorrection{};
+}
+
+std::vector<double> PlatoonMpc::NominalLastAvAccel() const {
+  const int n = cfg_.horizon_steps;
+  std::vector<double> u(n, 0.0);
+  if (!has_plan_) return u;
+  const double* a = &plan_.accel_mps2[(ctx_.num_avs - 1) * n];
+  for (int j = 0; j < n; ++j) u[j] = a[std::min(j + plan_age_ + 1, n - 1)];
+  return u;
 }
 
 bool PlatoonMpc::ObservationUsable(const Observation& obs, std::string* why) const {
@@ -84,7 +98,14 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
       }
       return;
     }
-    StepUnchecked(obs, hv, cmd, diag);
+    const HvCorrection* used = &hv;
+    if (predictor_) {
+      predictor_->Observe(obs);  // every step, so the copy of the driver keeps up
+      driver_hv_.quantile = hv.quantile;
+      predictor_->Predict(obs, NominalLastAvAccel(), &driver_hv_.driver);
+      used = &driver_hv_;
+    }
+    StepUnchecked(obs, *used, cmd, diag);
     for (double& a : cmd->av_a_mps2) a = std::clamp(a, ctx_.limits.a_min_mps2, ctx_.limits.a_max_mps2);
   } catch (const std::exception& e) {
     diag->status = SolveStatus::kFailed;
@@ -155,6 +176,8 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   diag->plan_hv_std_m.resize(n);
   for (int i = 0; i < n; ++i) diag->plan_hv_std_m[i] = std::sqrt(plan_.hv_p_var_m2[i]);
   diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
+  // A plan that could not keep the AV-HV gap is a compromise, not an optimum of (17).
+  if (diag->slack_max_m > cfg_.slack_tolerance_m) diag->status = SolveStatus::kSolvedWithSlack;
 }
 
 void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std::vector<double>* start) {
@@ -168,7 +191,9 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
     for (int i = 0; i < n; ++i) {
       double& a = x[qp_.accel_var(av, i)];
       a = std::clamp(a, lim.a_min_mps2, lim.a_max_mps2);
-      if (v + T * a > lim.v_max_mps) a = std::max(lim.a_min_mps2, (lim.v_max_mps - v) / T);
+      double v_max = lim.v_max_mps;
+      if (av == 0 && static_cast<int>(obs.v_limit_mps.size()) > i) v_max = std::min(v_max, obs.v_limit_mps[i]);
+      if (v + T * a > v_max) a = std::max(lim.a_min_mps2, (v_max - v) / T);
       if (v + T * a < lim.v_min_mps) a = std::min(lim.a_max_mps2, (lim.v_min_mps - v) / T);
       v += T * a;
     }
@@ -193,9 +218,9 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
   }
   qp_.Rollout(obs, hv, &x);
   for (int i = qp_.gap_from(); i <= n; ++i) {
-    const double gap = x[qp_.pos(na - 1, i)] - x[qp_.hv_pos(i)];
+    const double gap = x[qp_.pos(na - 1, i)] - qp_.HvPositionAt(x, hv, i);
     double& s = x[qp_.slack(i)];
-    s = std::max(s, full_data_.c_lower[qp_.hv_gap_row(i)] - gap);
+    s = std::max(s, qp_.HvGapBound(hv, i) - gap);
   }
   std::copy(x.begin(), condensed_ ? x.begin() + nz : x.end(), start->begin());
 }
@@ -226,16 +251,15 @@ void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) 
   }
   p.hv_v_mps.resize(n);
   p.hv_p_mean_m.resize(n);
-  p.hv_v_mps[0] = obs.hv_v_mps;
-  for (int i = 1; i < n; ++i) p.hv_v_mps[i] = x[qp_.hv_vel(i)];
-  for (int i = 1; i <= n; ++i) p.hv_p_mean_m[i - 1] = x[qp_.hv_pos(i)];
-  p.hv_p_var_m2 = HvPositionVariance(hv, ctx_.dt_s, n);
+  for (int i = 0; i < n; ++i) p.hv_v_mps[i] = qp_.HvSpeedAt(x, obs, hv, i);
+  for (int i = 1; i <= n; ++i) p.hv_p_mean_m[i - 1] = qp_.HvPositionAt(x, hv, i);
+  p.hv_p_var_m2 = qp_.HvVariance(hv);
   p.hv_gap_shortfall_m.assign(n, 0.0);
   for (int i = qp_.gap_from(); i <= n; ++i) {
     // The slack the plan needs, from the rolled-out states rather than Ipopt's s_i,
     // which an interior point leaves slightly positive.
-    const double gap = x[qp_.pos(na - 1, i)] - x[qp_.hv_pos(i)];
-    p.hv_gap_shortfall_m[i - 1] = std::max(0.0, full_data_.c_lower[qp_.hv_gap_row(i)] - gap);
+    const double gap = x[qp_.pos(na - 1, i)] - p.hv_p_mean_m[i - 1];
+    p.hv_gap_shortfall_m[i - 1] = std::max(0.0, qp_.HvGapBound(hv, i) - gap);
   }
   has_plan_ = true;
   plan_age_ = 0;
@@ -246,10 +270,21 @@ void PlatoonMpc::ApplyFallback(const Observation& obs, Command* cmd, Diagnostics
   const int n = cfg_.horizon_steps;
   if (has_plan_) ++plan_age_;
   std::string note;
-  if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.accel_mps2, n, plan_age_)) {
+  bool from_plan = false;
+  if (has_plan_ && qp_.has_terminal_rows()) {
+    // The plan continued by full braking keeps every hard constraint (README).
+    const std::vector<double> a = ShiftedPlanThenBraking(ctx_, obs, plan_.accel_mps2, n, plan_age_);
+    if (PlanStillFeasible(ctx_, cfg_, obs, a, n, 0)) {
+      for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = a[av * n];
+      note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps, then full braking";
+      from_plan = true;
+    }
+  } else if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.accel_mps2, n, plan_age_)) {
     for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = plan_.accel_mps2[av * n + plan_age_];
     note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps";
-  } else {
+    from_plan = true;
+  }
+  if (!from_plan) {
     cmd->av_a_mps2 = GapKeepingCommand(ctx_, cfg_, obs);
     note = "fallback: gap-keeping law";
   }

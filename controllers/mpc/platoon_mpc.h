@@ -9,6 +9,7 @@
 
 #include "controllers/api/controller.h"
 #include "controllers/mpc/condensed_qp.h"
+#include "controllers/mpc/hv_predictor.h"
 #include "controllers/mpc/ipopt_qp_solver.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/platoon_qp.h"
@@ -42,6 +43,8 @@ class PlatoonMpc {
   void Reset();
 
   // Never throws: solver trouble is reported in diag and handled by the fallback.
+  // With hv_prediction: driver, `hv` gives only the quantile (0: nominal); the MPC's own
+  // HvPredictor fills the prediction.
   void Step(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
 
   // The last accepted plan and how many steps ago it was made (0: this step);
@@ -60,6 +63,9 @@ class PlatoonMpc {
   void AcceptSolution(const Observation& obs, const HvCorrection& hv);
   void ApplyFallback(const Observation& obs, Command* cmd, Diagnostics* diag);
   bool ObservationUsable(const Observation& obs, std::string* why) const;
+  // The last AV's accelerations of the previous plan, shifted to this step (its last
+  // value held beyond its end; zeros without a plan): where the driver is linearised.
+  std::vector<double> NominalLastAvAccel() const;
   const QpStructure& solver_structure() const {
     return condensed_ ? condensed_->structure() : qp_.structure();
   }
@@ -69,6 +75,8 @@ class PlatoonMpc {
   PlatoonQp qp_;
   std::unique_ptr<CondensedQp> condensed_;  // null for the full formulation
   std::unique_ptr<IpoptQpSolver> solver_;
+  std::unique_ptr<HvPredictor> predictor_;  // hv_prediction: driver
+  HvCorrection driver_hv_;                  // its prediction for this step
 
   QpData full_data_, condensed_data_;
   QpIterate iterate_;  // primal-dual point of the last accepted solve

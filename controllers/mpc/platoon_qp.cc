@@ -33,19 +33,47 @@ std::vector<double> HvPositionVariance(const HvCorrection& hv, double dt_s, int 
   return var;
 }
 
+// The placeholder of the varying entries: nonzero, and never cancelled by the fixed
+// part a condensed row adds (T^2 (i - 1 - j) on the same column).
+constexpr double kVaryingPlaceholder = -1000.5;
+
 PlatoonQp::PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg)
     : ctx_(ctx), cfg_(cfg), arx_(cfg.Arx()) {
   n_ = cfg.horizon_steps;
   na_ = ctx.num_avs;
   gap_from_ = cfg.gap_from_step;
   num_free_ = na_ * n_ + num_gap_steps();
+  driver_ = cfg.hv_prediction == HvPredictionKind::kDriver;
+  terminal_ = cfg.terminal_safe_stop && na_ > 1;
   Build();
+}
+
+double PlatoonQp::HvPositionAt(const std::vector<double>& x, const HvCorrection& hv, int i) const {
+  return driver_ ? hv.driver.PositionAt(i, &x[accel_var(na_ - 1, 0)]) : x[hv_pos(i)];
+}
+
+double PlatoonQp::HvSpeedAt(const std::vector<double>& x, const Observation& obs, const HvCorrection& hv,
+                            int i) const {
+  if (driver_) return hv.driver.SpeedAt(i, &x[accel_var(na_ - 1, 0)]);
+  return i == 0 ? obs.hv_v_mps : x[hv_vel(i)];
+}
+
+std::vector<double> PlatoonQp::HvVariance(const HvCorrection& hv) const {
+  if (!driver_) return HvPositionVariance(hv, ctx_.dt_s, n_);
+  std::vector<double> var = hv.driver.p_var_m2;
+  var.resize(n_, 0.0);
+  return var;
+}
+
+double PlatoonQp::HvGapBound(const HvCorrection& hv, int i) const {
+  const std::vector<double> var = HvVariance(hv);
+  return ctx_.delta_m + hv.quantile * std::sqrt(var[i - 1]);
 }
 
 void PlatoonQp::Build() {
   const double T = ctx_.dt_s;
-  const int num_vars = hv_pos(n_) + 1;
-  const int num_rows = num_vars - num_free_ + na_ * num_gap_steps();
+  const int num_vars = driver_ ? pos(na_ - 1, n_) + 1 : hv_pos(n_) + 1;
+  const int num_rows = num_vars - num_free_ + na_ * num_gap_steps() + (terminal_ ? na_ - 1 : 0);
   s_.num_vars = num_vars;  // the row helpers below depend on it
   s_.num_cons = num_rows;
   std::vector<Triplet> h, a;
@@ -92,7 +120,7 @@ void PlatoonQp::Build() {
   }
   // (17c) the ARX of (2) on predicted speeds where they exist (the HV reacts to the
   // planned last-AV speeds), measured ones before step k+1; linear in the decisions.
-  for (int i = 1; i <= n_ - 1; ++i) {
+  for (int i = 1; i <= n_ - 1 && !driver_; ++i) {
     const int r = row_of(hv_vel(i));
     a.emplace_back(r, hv_vel(i), 1.0);
     for (int j = 1; j <= 4; ++j) {
@@ -102,7 +130,7 @@ void PlatoonQp::Build() {
     }
   }
   // (17d) HV position mean; the GP offset mu^d is a constant of Update().
-  for (int i = 1; i <= n_; ++i) {
+  for (int i = 1; i <= n_ && !driver_; ++i) {
     const int r = row_of(hv_pos(i));
     a.emplace_back(r, hv_pos(i), 1.0);
     if (i >= 2) {
@@ -117,8 +145,21 @@ void PlatoonQp::Build() {
       a.emplace_back(av_gap_row(av, i), pos(av, i), -1.0);
     }
     a.emplace_back(hv_gap_row(i), pos(na_ - 1, i), 1.0);
-    a.emplace_back(hv_gap_row(i), hv_pos(i), -1.0);
     a.emplace_back(hv_gap_row(i), slack(i), 1.0);
+    if (!driver_) {
+      a.emplace_back(hv_gap_row(i), hv_pos(i), -1.0);
+      continue;
+    }
+    // p^H_i depends on acc_{N_a,j} for j <= i - 3 (hv_predictor.h).
+    for (int j = 0; j <= i - 3; ++j) {
+      a.emplace_back(hv_gap_row(i), accel_var(na_ - 1, j), kVaryingPlaceholder);
+      s_.varying.push_back(VaryingEntry{hv_gap_row(i), accel_var(na_ - 1, j), kVaryingPlaceholder});
+    }
+  }
+  // Terminal safe stopping: no follower ends the horizon faster than the AV in front.
+  for (int av = 1; av < na_ && terminal_; ++av) {
+    a.emplace_back(terminal_row(av), vel(av - 1, n_), 1.0);
+    a.emplace_back(terminal_row(av), vel(av, n_), -1.0);
   }
 
   s_.hessian.resize(num_vars, num_vars);
@@ -146,11 +187,11 @@ void PlatoonQp::Build() {
       s_.con_next[row_of(pos(av, i))] = row_of(pos(av, i + 1));
     }
   }
-  for (int i = 1; i + 1 <= n_ - 1; ++i) {
+  for (int i = 1; i + 1 <= n_ - 1 && !driver_; ++i) {
     s_.var_next[hv_vel(i)] = hv_vel(i + 1);
     s_.con_next[row_of(hv_vel(i))] = row_of(hv_vel(i + 1));
   }
-  for (int i = 1; i < n_; ++i) {
+  for (int i = 1; i < n_ && !driver_; ++i) {
     s_.var_next[hv_pos(i)] = hv_pos(i + 1);
     s_.con_next[row_of(hv_pos(i))] = row_of(hv_pos(i + 1));
   }
@@ -187,13 +228,17 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
     for (int i = 1; i <= n_; ++i) {
       d->x_lower[vel(av, i)] = lim.v_min_mps;
       d->x_upper[vel(av, i)] = lim.v_max_mps;
+      // The leader's hard limit (an emergency), shaped by the braking limit by the world.
+      if (av == 0 && static_cast<int>(obs.v_limit_mps.size()) >= i) {
+        d->x_upper[vel(0, i)] = std::min(lim.v_max_mps, obs.v_limit_mps[i - 1]);
+      }
     }
     set_row(row_of(vel(av, 1)), obs.av_v_mps[av]);
     set_row(row_of(pos(av, 1)), obs.av_p_m[av] + T * obs.av_v_mps[av]);
   }
 
   const std::array<double, 4> vh = HvHistory(obs), vu = LastAvHistory(obs);
-  for (int i = 1; i <= n_ - 1; ++i) {  // (17c), the measured part
+  for (int i = 1; i <= n_ - 1 && !driver_; ++i) {  // (17c), the measured part
     double known = 0.0;
     for (int j = 1; j <= 4; ++j) {
       if (i - j >= 1) continue;
@@ -201,23 +246,38 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
     }
     set_row(row_of(hv_vel(i)), known);
   }
-  for (int i = 1; i <= n_; ++i) {  // (17d) with mu_0 = p^H_k, v^H_0 = v^H_k
+  for (int i = 1; i <= n_ && !driver_; ++i) {  // (17d) with mu_0 = p^H_k, v^H_0 = v^H_k
     double rhs = T * At(hv.mean_offset_mps, i - 1);
     if (i == 1) rhs += obs.hv_p_m + T * obs.hv_v_mps;
     set_row(row_of(hv_pos(i)), rhs);
   }
 
-  const std::vector<double> var = HvPositionVariance(hv, T, n_);
+  const std::vector<double> var = HvVariance(hv);
+  d->varying_values.clear();
   for (int i = gap_from_; i <= n_; ++i) {
     for (int av = 1; av < na_; ++av) {  // (17f)
       d->c_lower[av_gap_row(av, i)] = ctx_.delta_m;
       d->c_upper[av_gap_row(av, i)] = kQpInf;
     }
-    // (17g) tightened by Phi^-1(p_def) sqrt(Sigma_i), a constant per solve.
+    // (17g) tightened by Phi^-1(p_def) sqrt(Sigma_i), a constant per solve (HvGapBound).
     d->c_lower[hv_gap_row(i)] = ctx_.delta_m + hv.quantile * std::sqrt(var[i - 1]);
     d->c_upper[hv_gap_row(i)] = kQpInf;
     d->x_lower[slack(i)] = 0.0;
     d->gradient[slack(i)] = cfg_.slack_weight;
+    if (driver_) {  // the HV's mean, affine in acc_{N_a,j}
+      const HvPrediction& h = hv.driver;
+      double rhs = h.p_m[i - 1];
+      for (int j = 0; j <= i - 3; ++j) {
+        const double sij = h.dp_du[(i - 1) * n_ + j];
+        rhs -= sij * h.u_nominal_mps2[j];
+        d->varying_values.push_back(-sij);
+      }
+      d->c_lower[hv_gap_row(i)] += rhs;
+    }
+  }
+  for (int av = 1; av < na_ && terminal_; ++av) {
+    d->c_lower[terminal_row(av)] = 0.0;
+    d->c_upper[terminal_row(av)] = kQpInf;
   }
 }
 
@@ -234,6 +294,7 @@ void PlatoonQp::Rollout(const Observation& obs, const HvCorrection& hv,
       x[pos(av, i)] = p;
     }
   }
+  if (driver_) return;  // the HV is not a variable: HvPositionAt()
   const std::array<double, 4> vh = HvHistory(obs), vu = LastAvHistory(obs);
   auto hv_speed = [&](int i) { return i <= 0 ? vh[-i] : x[hv_vel(i)]; };
   auto last_av_speed = [&](int i) { return i <= 0 ? vu[-i] : x[vel(na_ - 1, i)]; };

@@ -2,16 +2,24 @@
 // all variables, tied together by sparse equalities for (9), (17c) and (17d).
 //
 // Variable order: accelerations acc_{n,i} (i = 0..N-1), AV-HV gap slacks s_i
-// (i = gap_from_step..N), then the states v_{n,i}, p_{n,i} (i = 1..N), v^H_i
-// (i = 1..N-1) and mu_i (i = 1..N). Constraint rows: one equality per state, in the
-// same order (row r defines state r, and only uses earlier states, so the
-// equality block is lower triangular in the states), then the gap inequalities.
-// The free variables coming first is what condensed_qp.h relies on.
+// (i = gap_from_step..N), then the states v_{n,i}, p_{n,i} (i = 1..N), and with the
+// paper's ARX prediction v^H_i (i = 1..N-1) and mu_i (i = 1..N). Constraint rows: one
+// equality per state, in the same order (row r defines state r, and only uses earlier
+// states, so the equality block is lower triangular in the states), then the gap
+// inequalities, then the terminal safe-stopping rows. The free variables coming first
+// is what condensed_qp.h relies on.
+//
+// With hv_prediction: driver the HV has no state variables: its position is the
+// driver model's linearisation (hv_predictor.h), affine in the last AV's
+// accelerations, so the AV-HV gap row of step i reads
+//   p_{N_a,i} - sum_j dp_du[i][j] acc_{N_a,j} + s_i >= Delta + tightening + p_bar_i - sum_j dp_du[i][j] u_bar_j
+// and its coefficients on acc_{N_a,j} are varying entries (qp.h), set each step.
 #pragma once
 
 #include <vector>
 
 #include "controllers/api/controller.h"
+#include "controllers/mpc/hv_predictor.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/qp.h"
 
@@ -23,6 +31,9 @@ struct HvCorrection {
   std::vector<double> mean_offset_mps;  // mu^d_i of (17d), i = 0..N-1
   std::vector<double> variance_m2ps2;   // Sigma^d_i of (17e), i = 0..N-1
   double quantile = 0.0;                // Phi^-1(p_def) of (17g)
+  // hv_prediction: driver: the driver model's prediction along the previous plan (its
+  // p_var_m2 tightens (17g) when quantile > 0; the two vectors above are unused).
+  HvPrediction driver;
 };
 
 class PlatoonQp {
@@ -51,13 +62,27 @@ class PlatoonQp {
   int slack(int i) const { return na_ * n_ + (i - gap_from_); }         // i = gap_from..N
   int vel(int av, int i) const { return num_free_ + av * n_ + i - 1; }  // i = 1..N
   int pos(int av, int i) const { return vel(na_ - 1, n_) + 1 + av * n_ + i - 1; }
+  // ARX prediction only:
   int hv_vel(int i) const { return pos(na_ - 1, n_) + i; }            // i = 1..N-1
   int hv_pos(int i) const { return pos(na_ - 1, n_) + (n_ - 1) + i; }  // mu_i, i = 1..N
+  bool predicts_with_driver() const { return driver_; }
+  // The predicted HV position mean mu_i and speed v^H_i of a point x (its states
+  // rolled out), in either prediction.
+  double HvPositionAt(const std::vector<double>& x, const HvCorrection& hv, int i) const;  // i = 1..N
+  double HvSpeedAt(const std::vector<double>& x, const Observation& obs, const HvCorrection& hv, int i) const;  // i = 0..N-1
+  // The right side of (17g) at step i: Delta + Phi^-1(p_def) sqrt(Sigma_i); the
+  // shortfall of a plan is this minus p_{N_a,i} - mu_i.
+  double HvGapBound(const HvCorrection& hv, int i) const;
+  // (17e) Sigma_i, i = 1..N, in either prediction.
+  std::vector<double> HvVariance(const HvCorrection& hv) const;
   // Gap rows: AV av-1 to av (av = 1..N_a-1), and last AV to HV, at step i.
   int av_gap_row(int av, int i) const {
     return num_states() + (av - 1) * num_gap_steps() + (i - gap_from_);
   }
   int hv_gap_row(int i) const { return num_states() + (na_ - 1) * num_gap_steps() + i - gap_from_; }
+  // v_{av-1,N} - v_{av,N} >= 0, av = 1..N_a-1 (terminal_safe_stop).
+  int terminal_row(int av) const { return num_states() + na_ * num_gap_steps() + av - 1; }
+  bool has_terminal_rows() const { return terminal_; }
 
  private:
   void Build();
@@ -66,6 +91,8 @@ class PlatoonQp {
   MpcConfig cfg_;
   ArxCoefficients arx_;
   int n_ = 0, na_ = 0, gap_from_ = 0, num_free_ = 0;
+  bool driver_ = false;    // hv_prediction: driver
+  bool terminal_ = false;  // terminal safe-stopping rows present
   QpStructure s_;
 };
 

@@ -18,7 +18,11 @@ void Shift(const std::vector<int>& next, std::vector<double>* v) {
 double QpMerit(const QpStructure& s, const QpData& d, const std::vector<double>& x, double violation_weight) {
   const Eigen::Map<const Eigen::VectorXd> xv(x.data(), s.num_vars);
   const Eigen::VectorXd hx = s.hessian * xv;
-  const Eigen::VectorXd ax = s.jacobian * xv;
+  Eigen::VectorXd ax = s.jacobian * xv;
+  for (size_t k = 0; k < s.varying.size() && k < d.varying_values.size(); ++k) {
+    const VaryingEntry& e = s.varying[k];
+    ax[e.row] += (d.varying_values[k] - e.base) * x[e.col];
+  }
   double f = 0.0, viol = 0.0;
   for (int j = 0; j < s.num_vars; ++j) {
     f += (0.5 * hx[j] + d.gradient[j]) * x[j];

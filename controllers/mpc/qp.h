@@ -2,7 +2,10 @@
 //   min 0.5 x'Hx + g'x   s.t.  c_lower <= A x <= c_upper,  x_lower <= x <= x_upper.
 // The matrices are fixed for a controller's life (QpStructure); only vectors change
 // from one control step to the next (QpData). That split is what lets Ipopt be told
-// the problem is a QP and lets a condensed form be precomputed once.
+// the problem is a QP and lets a condensed form be precomputed once. The one
+// exception is a declared set of inequality-row entries whose values a step may set
+// (QpStructure::varying): the HV's sensitivity to the last AV's accelerations when the
+// MPC predicts the human with a driver model (platoon_qp.h). Their pattern is fixed.
 #pragma once
 
 #include <limits>
@@ -16,6 +19,15 @@ inline constexpr double kQpInf = std::numeric_limits<double>::infinity();
 
 using SparseMatrix = Eigen::SparseMatrix<double>;  // column-major
 
+// An entry of the constraint matrix whose value QpData::varying_values sets per step.
+// It lies in an inequality row and a free (never condensed-out) column, and is stored
+// in `jacobian` with the placeholder value `base` (nonzero, so no product drops it).
+struct VaryingEntry {
+  int row = 0;
+  int col = 0;
+  double base = 0.0;
+};
+
 struct QpStructure {
   int num_vars = 0;
   int num_cons = 0;
@@ -27,12 +39,14 @@ struct QpStructure {
   // or the index itself for the last step and for quantities without a time index.
   std::vector<int> var_next;
   std::vector<int> con_next;
+  std::vector<VaryingEntry> varying;
 };
 
 struct QpData {
   std::vector<double> gradient;
   std::vector<double> x_lower, x_upper;
   std::vector<double> c_lower, c_upper;
+  std::vector<double> varying_values;  // one per QpStructure::varying entry
 };
 
 // A primal-dual point (Ipopt's x, z_L, z_U, lambda).

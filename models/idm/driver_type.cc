@@ -38,6 +38,21 @@ std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_
   return std::make_unique<const IdmDriver>(IdmOptionsFor(static_cast<const IdmDriverConfig&>(config), seed));
 }
 
+std::unique_ptr<const DriverModel> MakeMean(const DriverConfig& config, std::uint64_t seed) {
+  const auto& c = static_cast<const IdmDriverConfig&>(config);
+  IdmDriverOptions o = c.options;  // a sampled profile's config holds the pooled parameters
+  o.sample = false;
+  o.seed = seed;
+  return std::make_unique<const IdmDriver>(o);
+}
+
+// The model's uncertainty about a human, whichever mode the world drives it in: the OU
+// disturbance calibrated on the logs (a mean-mode HV is still only a model of one).
+AccelDisturbance Disturbance(const DriverConfig& config) {
+  const auto& c = static_cast<const IdmDriverConfig&>(config);
+  return AccelDisturbance{c.options.ou.theta_s, c.options.ou.sigma_mps2};
+}
+
 }  // namespace
 
 IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
@@ -53,6 +68,6 @@ IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
   return o;
 }
 
-DriverType IdmDriverType() { return {"idm", &Read, &Make}; }
+DriverType IdmDriverType() { return {"idm", &Read, &Make, &MakeMean, &Disturbance}; }
 
 }  // namespace mixsim
