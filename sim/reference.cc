@@ -157,6 +157,50 @@ double ReferenceProfile::At(double t_s) const {
   return v_mps_[k] + s * (d0 + s * (c + s * b));
 }
 
+double ReferenceProfile::ConstantFromS() const {
+  if (t_s_.empty()) return -std::numeric_limits<double>::infinity();
+  return t_s_.back();
+}
+
+// ---- SpeedCeiling -----------------------------------------------------------------
+
+SpeedCeiling SpeedCeiling::Shape(const ReferenceProfile& v_ref, double dt_s, double brake_mps2) {
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    throw std::invalid_argument("SpeedCeiling::Shape: expected dt_s > 0, got " + std::to_string(dt_s));
+  }
+  if (!(brake_mps2 >= 0.0) || !std::isfinite(brake_mps2)) {
+    throw std::invalid_argument("SpeedCeiling::Shape: expected brake_mps2 >= 0, got " +
+                                std::to_string(brake_mps2));
+  }
+  // K: the first grid step one whole step past the profile's last change (k dt may
+  // round below the change time itself), so v_ref(t_k) is the same for all k >= K.
+  const double from_s = std::max(0.0, v_ref.ConstantFromS());
+  const auto last = static_cast<std::int64_t>(std::ceil(from_s / dt_s)) + 1;
+  SpeedCeiling c;
+  c.c_mps_.resize(static_cast<std::size_t>(last) + 1);
+  // Time from the step index, never accumulated, as Simulation::Observe reads v_ref.
+  c.tail_mps_ = v_ref.At(static_cast<double>(last) * dt_s);
+  c.c_mps_[static_cast<std::size_t>(last)] = c.tail_mps_;
+  const double per_step_mps = brake_mps2 * dt_s;
+  for (std::int64_t k = last - 1; k >= 0; --k) {
+    const auto i = static_cast<std::size_t>(k);
+    c.c_mps_[i] = std::min(v_ref.At(static_cast<double>(k) * dt_s), c.c_mps_[i + 1] + per_step_mps);
+  }
+  const auto it = std::min_element(c.c_mps_.begin(), c.c_mps_.end());
+  c.min_mps_ = *it;
+  c.min_step_ = it - c.c_mps_.begin();
+  return c;
+}
+
+double SpeedCeiling::AtStep(std::int64_t k) const {
+  if (k < 0 || c_mps_.empty()) {
+    throw std::out_of_range("SpeedCeiling::AtStep: expected a step >= 0 of a shaped ceiling, got " +
+                            std::to_string(k) + (c_mps_.empty() ? " of an empty one" : ""));
+  }
+  const auto i = static_cast<std::size_t>(k);
+  return i < c_mps_.size() ? c_mps_[i] : tail_mps_;
+}
+
 // ---- CSV profiles -----------------------------------------------------------------
 
 ProfileSamples ReadProfileCsv(const std::string& path) {

@@ -44,6 +44,12 @@ void Simulation::Observe() {
     // Time from the step index, never by accumulation, so every run sees the same floats.
     obs_.v_ref_mps[i] = world_.reference.profile.At(static_cast<double>(state_.step + 1 + i) * world_.dt_s);
   }
+  // Shaped once at load for every step (sim/reference.h), read at k+1 .. k+P like v_ref.
+  const SpeedCeiling& ceiling = world_.reference.ceiling;
+  obs_.v_limit_mps.resize(ceiling.empty() ? 0 : static_cast<std::size_t>(preview_steps_));
+  for (std::size_t i = 0; i < obs_.v_limit_mps.size(); ++i) {
+    obs_.v_limit_mps[i] = ceiling.AtStep(state_.step + 1 + static_cast<std::int64_t>(i));
+  }
 }
 
 const StepRecord& Simulation::Step() {

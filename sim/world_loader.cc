@@ -210,7 +210,35 @@ void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& c
       ref.profile = ReferenceProfile::Linear(std::move(s.t_s), std::move(s.v_mps));
     }
   }
+  // An emergency (obstacle, stop line, speed ceiling) the leader must obey, for the
+  // controller as Observation::v_limit_mps. The platoon (dt_s, limits) is read by now.
+  ref.limit = r.Choice("limit", "none", {"none", "ceiling"});
   r.Finish();
+  if (ref.limit != "ceiling") return;
+  ref.ceiling = SpeedCeiling::Shape(ref.profile, w->dt_s, -w->limits.a_min_mps2);
+  if (ref.ceiling.MinMps() < w->limits.v_min_mps) {
+    r.Fail("limit", "expected a ceiling >= platoon.limits.v_min_mps = " + Num(w->limits.v_min_mps) +
+                        " at every step, got " + Num(ref.ceiling.MinMps()) + " at t = " +
+                        Num(static_cast<double>(ref.ceiling.MinStep()) * w->dt_s) +
+                        " s; lower v_min_mps or set limit: none");
+  }
+}
+
+// With reference.limit: ceiling the leader must start at or below c(0), or the hard
+// constraint is infeasible from the first step.
+void CheckLeaderBelowCeiling(const YAML::Node& platoon, const Ctx& ctx, const WorldSpec& w) {
+  if (w.reference.ceiling.empty()) return;
+  const double c0 = w.reference.ceiling.AtStep(0);
+  const double v0 = w.avs.front().v0_mps;
+  if (!(v0 > c0)) return;
+  const bool list = platoon["avs"].IsDefined();
+  const YAML::Node v0_node = list ? platoon["avs"][0]["v0_mps"] : platoon["v0_mps"];
+  const std::string path = list ? "platoon.avs[0].v0_mps" : "platoon.v0_mps";
+  throw ConfigError(MarkOf(v0_node, path, ctx.src), path,
+                    "expected the leader to start at or below its speed ceiling c(0) = " + Num(c0) +
+                        " (reference.limit: ceiling, braking at platoon.limits.a_min_mps2 = " +
+                        Num(w.limits.a_min_mps2) + "), got " + Num(v0) +
+                        "; lower v0_mps or start the reference higher");
 }
 
 void ReadController(const YAML::Node& node, const std::string& path, const Ctx& ctx,
@@ -406,6 +434,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   r.Require("reference", "a map with the lead reference speed");
   r.Use("reference");
   ReadReference(root["reference"], "reference", ctx, &w);
+  CheckLeaderBelowCeiling(root["platoon"], ctx, w);
   r.Require("controller", "a map with the controller name and params");
   r.Use("controller");
   ReadController(root["controller"], "controller", ctx, &w);

@@ -43,6 +43,10 @@ struct ReferenceSpec {
   std::string file;            // csv and wltp: resolved path
   double time_scale = 1.0;     // wltp: the cycle's time is divided by this
   ReferenceProfile profile;
+  // limit: ceiling makes v_ref also a hard ceiling on the leader's speed (an emergency
+  // it must obey), shaped by platoon.limits.a_min_mps2 on the dt_s grid at load.
+  std::string limit = "none";  // none | ceiling
+  SpeedCeiling ceiling;        // empty() unless limit == "ceiling"
 };
 
 struct ControllerSpec {

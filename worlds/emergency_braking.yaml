@@ -26,6 +26,7 @@ hv:
 
 reference:
   type: steps
+  limit: ceiling         # an emergency: v_ref is also the leader's hard speed ceiling (docs/worlds.md)
   initial_mps: 35
   steps:
     - {t_s: 40, v_mps: 20}

@@ -479,5 +479,127 @@ TEST_F(ProfileCsvTest, LoadWltpProfileReadsAnyProfileCsv) {
   EXPECT_DOUBLE_EQ(p.At(10.0), 10.0);
 }
 
+
+// ---- SpeedCeiling -----------------------------------------------------------------
+
+// The ceiling's definition, evaluated densely: c_k = min over j in [k, last_step] of
+// v_ref(t_j) + b (t_j - t_k), with last_step past the profile's last change.
+double DenseCeiling(const ReferenceProfile& v, double dt, double b, std::int64_t k,
+                    std::int64_t last_step) {
+  double c = std::numeric_limits<double>::infinity();
+  for (std::int64_t j = k; j <= last_step; ++j) {
+    c = std::min(c, v.At(static_cast<double>(j) * dt) + b * static_cast<double>(j - k) * dt);
+  }
+  return c;
+}
+
+TEST(SpeedCeilingTest, StepDropStartsFallingAtTheBrakingDistanceInTime) {
+  // 35 -> 20 m/s at 40 s, b = 4 m/s^2: c(t) = min(35, 20 + 4 (40 - t)), 35 until 36.25 s.
+  const auto v = ReferenceProfile::Steps(35.0, {{40.0, 20.0}});
+  // dt = 0.25 s puts 36.25 s on the grid, and b dt = 1 m/s is exact in binary.
+  const auto c = SpeedCeiling::Shape(v, 0.25, 4.0);
+  EXPECT_FALSE(c.empty());
+  EXPECT_EQ(c.AtStep(0), 35.0);
+  EXPECT_EQ(c.AtStep(144), 35.0);  // 36 s
+  EXPECT_EQ(c.AtStep(145), 35.0);  // 36.25 s: the last step at 35
+  EXPECT_EQ(c.AtStep(146), 34.0);  // 36.5 s
+  EXPECT_EQ(c.AtStep(152), 28.0);  // 38 s
+  EXPECT_EQ(c.AtStep(159), 21.0);  // 39.75 s
+  EXPECT_EQ(c.AtStep(160), 20.0);  // 40 s: the reference itself
+  EXPECT_EQ(c.AtStep(1000000), 20.0);
+  EXPECT_EQ(c.MinMps(), 20.0);
+  EXPECT_EQ(c.MinStep(), 160);
+
+  // At the paper's dt = 0.1 s: 36.2 s is still 35, 36.3 s is 20 + 4 x 3.7.
+  const auto c10 = SpeedCeiling::Shape(v, 0.1, 4.0);
+  EXPECT_EQ(c10.AtStep(362), 35.0);
+  EXPECT_NEAR(c10.AtStep(363), 34.8, 1e-12);
+  EXPECT_NEAR(c10.AtStep(380), 28.0, 1e-12);
+  EXPECT_NEAR(c10.AtStep(399), 20.4, 1e-12);
+  EXPECT_EQ(c10.AtStep(400), 20.0);
+  for (std::int64_t k = 0; k <= 450; ++k) {
+    ASSERT_NEAR(c10.AtStep(k), DenseCeiling(v, 0.1, 4.0, k, 450), 1e-12) << k;
+  }
+}
+
+TEST(SpeedCeilingTest, RampSteeperThanTheBrakingLimitIsAnticipated) {
+  // 30 m/s, then down at 10 m/s^2 to 10 m/s from 10 s to 12 s; b = 4 m/s^2.
+  // Closed form: c(t) = clamp(10 + 4 (12 - t), 10, 30), 30 until 7 s.
+  const auto v = ReferenceProfile::Linear({0.0, 10.0, 12.0}, {30.0, 30.0, 10.0});
+  const auto c = SpeedCeiling::Shape(v, 0.1, 4.0);
+  for (std::int64_t k = 0; k <= 300; ++k) {
+    const double t = static_cast<double>(k) * 0.1;
+    ASSERT_NEAR(c.AtStep(k), std::clamp(10.0 + 4.0 * (12.0 - t), 10.0, 30.0), 1e-9) << t;
+    ASSERT_LE(c.AtStep(k), v.At(t)) << t;
+  }
+  EXPECT_EQ(c.AtStep(69), 30.0);           // 6.9 s: the reference still binds
+  EXPECT_NEAR(c.AtStep(71), 29.6, 1e-9);   // 7.1 s: braking towards the ramp's foot
+  EXPECT_NEAR(c.AtStep(100), 18.0, 1e-9);  // 12 m/s below the reference at the ramp's top
+  EXPECT_NEAR(c.MinMps(), 10.0, 1e-9);
+}
+
+TEST(SpeedCeilingTest, ProfileNeverSteeperThanTheBrakingLimitIsItsOwnCeiling) {
+  const std::vector<ReferenceProfile> gentle = {
+      ReferenceProfile::Linear({0.0, 10.0, 20.0}, {20.0, 10.0, 12.0}),  // -1 m/s^2, then up
+      ReferenceProfile::Steps(5.0, {{3.0, 10.0}, {6.0, 20.0}}),         // only steps up
+      ReferenceProfile::Pchip({0.0, 10.0, 20.0, 30.0}, {0.0, 15.0, 5.0, 5.0}),  // <= 1.5 m/s^2
+  };
+  for (const ReferenceProfile& v : gentle) {
+    const auto c = SpeedCeiling::Shape(v, 0.1, 4.0);
+    for (std::int64_t k = 0; k <= 400; ++k) {
+      ASSERT_EQ(c.AtStep(k), v.At(static_cast<double>(k) * 0.1)) << k;
+    }
+  }
+}
+
+TEST(SpeedCeilingTest, CompressedWltpMatchesTheDefinitionAndCanAlwaysBeObeyed) {
+  // 10x compressed, WLTP brakes at up to ~15 m/s^2, well beyond b = 4.
+  const auto v = LoadWltpProfile(kWltpPath, 10.0);
+  const double dt = 0.1, b = 4.0;
+  const auto c = SpeedCeiling::Shape(v, dt, b);
+  const std::int64_t last = 1850;  // past the cycle's end at 180 s
+  bool below_somewhere = false;
+  for (std::int64_t k = 0; k <= last; ++k) {
+    ASSERT_NEAR(c.AtStep(k), DenseCeiling(v, dt, b, k, last), 1e-9) << k;
+    ASSERT_LE(c.AtStep(k), v.At(static_cast<double>(k) * dt)) << k;
+    // A leader at c_k braking at b stays at or below c_{k+1}.
+    ASSERT_GE(c.AtStep(k + 1), c.AtStep(k) - b * dt - 1e-12) << k;
+    below_somewhere |= c.AtStep(k) < v.At(static_cast<double>(k) * dt) - 1.0;
+  }
+  EXPECT_TRUE(below_somewhere);
+}
+
+TEST(SpeedCeilingTest, NoBrakingMeansTheLowestSpeedAhead) {
+  const auto v = ReferenceProfile::Steps(10.0, {{1.0, 4.0}, {2.0, 8.0}});
+  const auto c = SpeedCeiling::Shape(v, 0.5, 0.0);
+  EXPECT_EQ(c.AtStep(0), 4.0);
+  EXPECT_EQ(c.AtStep(3), 4.0);
+  EXPECT_EQ(c.AtStep(4), 8.0);
+}
+
+TEST(SpeedCeilingTest, RejectsBadArgumentsAndSteps) {
+  const auto v = ReferenceProfile::Steps(10.0, {});
+  EXPECT_TRUE(SpeedCeiling().empty());
+  try {
+    SpeedCeiling::Shape(v, 0.0, 4.0);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "SpeedCeiling::Shape: expected dt_s > 0, got 0.000000");
+  }
+  try {
+    SpeedCeiling::Shape(v, 0.1, -1.0);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "SpeedCeiling::Shape: expected brake_mps2 >= 0, got -1.000000");
+  }
+  try {
+    SpeedCeiling::Shape(v, 0.1, 4.0).AtStep(-1);
+    FAIL() << "no error";
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "SpeedCeiling::AtStep: expected a step >= 0 of a shaped ceiling, got -1");
+  }
+  EXPECT_THROW(SpeedCeiling().AtStep(0), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace mixsim

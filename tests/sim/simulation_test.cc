@@ -84,6 +84,56 @@ TEST(KinematicPlant, BrakingStopsAtZero) {
 // level), the driver's memory and random stream, and the controller. A run, a reset and
 // a second run give the same trajectory bytes, on both plants and with both driver
 // types, the sampled ARX+GP included.
+// A controller that keeps every observation's v_limit_mps and v_ref_mps.
+class LimitRecorder final : public Controller {
+ public:
+  int PreviewSteps() const override { return 4; }
+  void Step(const Observation& obs, Command* cmd, Diagnostics*) override {
+    limits.push_back(obs.v_limit_mps);
+    refs.push_back(obs.v_ref_mps);
+    cmd->av_a_mps2 = {-4.0, -4.0};
+  }
+  void Reset() override {}
+  std::vector<std::vector<double>> limits, refs;
+};
+
+TEST(Simulation, ObservesTheLeadersCeilingAtTheNextPreviewSteps) {
+  // 10 -> 4 m/s at 2 s, b = 4: c(t) = min(10, 4 + 4 (2 - t)), from 0.5 s down to 4 at 2 s.
+  const std::string text = std::string(kTwoAvs).replace(
+      std::string(kTwoAvs).find("reference: {type: steps, initial_mps: 10}"),
+      std::string("reference: {type: steps, initial_mps: 10}").size(),
+      "reference: {type: steps, initial_mps: 10, limit: ceiling, steps: [{t_s: 2, v_mps: 4}]}");
+  const WorldSpec w = ParseWorld(text, "w.yaml", ".");
+  KinematicPlant plant(w);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(w);
+  LimitRecorder ctrl;
+  Simulation sim(w, &ctrl, &plant, driver.get());
+  while (!sim.Done()) sim.Step();
+  ASSERT_EQ(ctrl.limits.size(), 30u);
+  for (std::size_t k = 0; k < ctrl.limits.size(); ++k) {
+    ASSERT_EQ(ctrl.limits[k].size(), 4u) << k;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double t = static_cast<double>(k + 1 + i) * 0.1;  // steps k+1 .. k+P, past the end too
+      ASSERT_NEAR(ctrl.limits[k][i], std::clamp(4.0 + 4.0 * (2.0 - t), 4.0, 10.0), 1e-12) << k;
+      ASSERT_LE(ctrl.limits[k][i], ctrl.refs[k][i]) << k;
+    }
+  }
+  EXPECT_EQ(ctrl.limits[0][0], 10.0);
+  EXPECT_NEAR(ctrl.limits[10][0], 7.6, 1e-12);  // t = 1.1 s
+  EXPECT_EQ(ctrl.limits[29][3], 4.0);           // t = 3.3 s, after the run
+
+  // Without reference.limit the observation has no limit at all.
+  const WorldSpec none = ParseWorld(kTwoAvs, "w.yaml", ".");
+  KinematicPlant plant2(none);
+  const std::unique_ptr<const DriverModel> driver2 = MakeDriver(none);
+  LimitRecorder ctrl2;
+  Simulation sim2(none, &ctrl2, &plant2, driver2.get());
+  sim2.Step();
+  ASSERT_EQ(ctrl2.limits.size(), 1u);
+  EXPECT_TRUE(ctrl2.limits[0].empty());
+  EXPECT_EQ(ctrl2.refs[0].size(), 4u);
+}
+
 TEST(Simulation, ResetAndRerunGivesTheSameBytes) {
   const std::string arx_gp = "{type: arx_gp, model: ../models/hv_hitl.yaml, gp: fitc, mode: ";
   for (const char* plant : {"kinematic", "bullet"}) {

@@ -162,6 +162,69 @@ TEST(WorldLoader, OverridesApplyAndAreNamedInErrors) {
             "--set platoon.avs.7.p0_m=1: platoon.avs.7.p0_m: expected an index below 2, got 7");
 }
 
+// reference.limit: ceiling in kWorld: 10 -> 5 m/s at 1 s, a_min = -3, dt = 0.1.
+std::string WithCeiling(const std::string& world) {
+  return Replace(world, "type: steps", "type: steps\n  limit: ceiling");
+}
+
+TEST(WorldLoader, ReferenceLimitIsNoneByDefault) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  EXPECT_EQ(w.reference.limit, "none");
+  EXPECT_TRUE(w.reference.ceiling.empty());
+}
+
+TEST(WorldLoader, ReferenceLimitCeilingIsShapedByTheBrakingLimit) {
+  const WorldSpec w = ParseWorld(WithCeiling(kWorld), "w.yaml", ".");
+  EXPECT_EQ(w.reference.limit, "ceiling");
+  ASSERT_FALSE(w.reference.ceiling.empty());
+  // c(t) = min(10, 5 + 3 (1 - t)): 8 at 0 s, 6.5 at 0.5 s, 5 from 1 s on.
+  EXPECT_NEAR(w.reference.ceiling.AtStep(0), 8.0, 1e-12);
+  EXPECT_NEAR(w.reference.ceiling.AtStep(5), 6.5, 1e-12);
+  EXPECT_EQ(w.reference.ceiling.AtStep(10), 5.0);
+  EXPECT_EQ(w.reference.ceiling.AtStep(25), 5.0);  // past the run's end, for the preview
+  // Shaped with the world's own dt_s and a_min_mps2, after --set.
+  const WorldSpec w2 = ParseWorld(WithCeiling(kWorld), "w.yaml", ".",
+                                  {"dt_s=0.5", "platoon.limits.a_min_mps2=-1"});
+  EXPECT_EQ(w2.reference.ceiling.AtStep(0), 6.0);
+  EXPECT_EQ(w2.reference.ceiling.AtStep(1), 5.5);
+}
+
+TEST(WorldLoader, ReferenceLimitErrors) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "type: steps", "type: steps\n  limit: hard")),
+            "w.yaml:13:10: reference.limit: expected none or ceiling, got 'hard'");
+  EXPECT_EQ(ErrorOf(Replace(WithCeiling(kWorld), "{p0_m: 0, v0_mps: 5}", "{p0_m: 0, v0_mps: 9}")),
+            "w.yaml:8:25: platoon.avs[0].v0_mps: expected the leader to start at or below its "
+            "speed ceiling c(0) = 8 (reference.limit: ceiling, braking at "
+            "platoon.limits.a_min_mps2 = -3), got 9; lower v0_mps or start the reference higher");
+  EXPECT_EQ(ErrorOf(WithCeiling(kWorld), {"platoon.avs.0.v0_mps=8.5"}),
+            "--set platoon.avs[0].v0_mps: platoon.avs[0].v0_mps: expected the leader to start at "
+            "or below its speed ceiling c(0) = 8 (reference.limit: ceiling, braking at "
+            "platoon.limits.a_min_mps2 = -3), got 8.5; lower v0_mps or start the reference higher");
+  const std::string counted = Replace(
+      WithCeiling(kWorld), "  avs:\n    - {p0_m: 0, v0_mps: 5}\n    - {p0_m: -12, v0_mps: 5}\n",
+      "  count: 2\n  v0_mps: 9\n");
+  EXPECT_EQ(ErrorOf(counted),
+            "w.yaml:8:11: platoon.v0_mps: expected the leader to start at or below its speed "
+            "ceiling c(0) = 8 (reference.limit: ceiling, braking at platoon.limits.a_min_mps2 = "
+            "-3), got 9; lower v0_mps or start the reference higher");
+  EXPECT_EQ(ErrorOf(Replace(Replace(WithCeiling(kWorld), "v_min_mps: 0", "v_min_mps: 3"),
+                            "{t_s: 1, v_mps: 5}", "{t_s: 1, v_mps: 2}")),
+            "w.yaml:13:10: reference.limit: expected a ceiling >= platoon.limits.v_min_mps = 3 "
+            "at every step, got 2 at t = 1 s; lower v_min_mps or set limit: none");
+}
+
+TEST(WorldLoader, EmergencyBrakingObeysItsReferenceAndThePaperCopiesDoNot) {
+  const std::string dir = std::string(MIXSIM_SOURCE_DIR) + "/worlds/";
+  EXPECT_EQ(LoadWorld(dir + "emergency_braking.yaml").reference.limit, "ceiling");
+  for (const char* name : {"emergency_braking", "wltp", "realtime_braking"}) {
+    const std::string path = dir + "paper/" + name + ".yaml";
+    WorldSpec w;
+    ASSERT_NO_THROW(w = LoadWorld(path)) << path;
+    EXPECT_EQ(w.name, std::string(name) + "_paper");
+    EXPECT_EQ(w.reference.limit, "none") << path;  // the paper had none
+  }
+}
+
 TEST(WorldLoader, BundledWorldsAreValid) {
   for (const char* name : {"emergency_braking", "wltp", "realtime_braking"}) {
     const std::string path = std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";
