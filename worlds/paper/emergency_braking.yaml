@@ -41,6 +41,8 @@ controller:
     q_ref: 5             # Q1
     q_follow: 5          # Q2
     r_acc: 10            # R
+    hv_prediction: arx   # the paper's MPC: the ARX (+GP) prediction of the HV,
+    terminal_safe_stop: false  # and no terminal safe-stopping rows
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:

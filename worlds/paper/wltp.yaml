@@ -32,7 +32,9 @@ reference:
 
 controller:
   name: nominal_mpc
-  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10}
+  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10,
+           # the paper's MPC: the ARX (+GP) prediction of the HV, no terminal safe-stopping rows
+           hv_prediction: arx, terminal_safe_stop: false}
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:

@@ -26,7 +26,8 @@ class GpMpcTest : public ::testing::Test {
     ctx_.delta_m = 10.0;
     Params p;
     p.entries = {Entry("model", std::string(MIXSIM_SOURCE_DIR) + "/models/hv_hitl.yaml"),
-                 Entry("horizon_steps", "10")};
+                 Entry("horizon_steps", "10"), Entry("hv_prediction", "arx"),
+                 Entry("terminal_safe_stop", "false")};
     controller_ = CreateGpMpc(ctx_, p);
   }
   Observation Cruise(double gap_hv_m, double v_hv) const {
@@ -85,7 +86,7 @@ TEST_F(GpMpcTest, RejectsBadParameters) {
   Params p;
   p.key_path = "controller.params";
   p.entries = {Entry("model", std::string(MIXSIM_SOURCE_DIR) + "/models/hv_hitl.yaml"),
-               Entry("p_def", "1.5")};
+               Entry("hv_prediction", "arx"), Entry("p_def", "1.5")};
   try {
     CreateGpMpc(ctx_, p);
     FAIL();
@@ -94,12 +95,24 @@ TEST_F(GpMpcTest, RejectsBadParameters) {
   }
   Params q;
   q.key_path = "controller.params";
+  q.entries = {Entry("hv_prediction", "arx")};
   try {
     CreateGpMpc(ctx_, q);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "controller.params.model: missing key; expected the path of a model file "
                            "written by mixsim train, e.g. ../models/hv_hitl.yaml");
+  }
+  // With the default prediction the world's driver predicts the HV: a GP file is refused.
+  Params r;
+  r.key_path = "controller.params";
+  r.entries = {Entry("model", std::string(MIXSIM_SOURCE_DIR) + "/models/hv_hitl.yaml")};
+  try {
+    CreateGpMpc(ctx_, r);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "controller.params.model: only with hv_prediction: arx (the paper's ARX+GP); with "
+                           "hv_prediction: driver the world's hv.driver predicts the HV");
   }
 }
 

@@ -38,11 +38,24 @@ inline ControllerContext Context(int num_avs) {
   return ctx;
 }
 
+// The paper's eq. (17): ARX prediction of the HV, no terminal rows. Most tests check
+// the formulation against a dense transcription of (17), so they use this one.
 inline MpcConfig Config(int horizon, QpFormulation form = QpFormulation::kAuto) {
   MpcConfig cfg;
   cfg.horizon_steps = horizon;
   cfg.formulation = form;
   cfg.tol = 1e-9;  // tight, so that comparisons at 1e-5 test the formulation, not tol
+  cfg.hv_prediction = HvPredictionKind::kArx;
+  cfg.terminal_safe_stop = false;
+  return cfg;
+}
+
+// The defaults: the world's driver predicts the HV, terminal safe-stopping rows on.
+inline MpcConfig DefaultConfig(int horizon, QpFormulation form = QpFormulation::kAuto) {
+  MpcConfig cfg = Config(horizon, form);
+  const MpcConfig defaults;
+  cfg.hv_prediction = defaults.hv_prediction;
+  cfg.terminal_safe_stop = defaults.terminal_safe_stop;
   return cfg;
 }
 

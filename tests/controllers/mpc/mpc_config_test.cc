@@ -67,7 +67,8 @@ TEST(NominalMpcParams, ExactErrorMessages) {
             "w.yaml:8:5: controller.params.horizon_steps: expected an integer >= 1, got 'six'");
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
             "w.yaml:8:3: controller.params.horizon: unknown key; expected one of horizon_steps, q_ref, "
-            "q_follow, r_acc, q_dv, q_da, slack_weight, gap_from_step, tol, max_iter, warm_start, formulation, "
+            "q_follow, r_acc, q_dv, q_da, slack_weight, gap_from_step, slack_tolerance_m, terminal_safe_stop, "
+            "hv_prediction, tol, max_iter, warm_start, formulation, "
             "arx_c, arx_b, fallback_time_gap_s, fallback_brake_mps2, got 'horizon'");
   EXPECT_EQ(CreateError(MakeParams({{"r_acc", {"0"}}})),
             "w.yaml:8:5: controller.params.r_acc: expected a number > 0, got 0");

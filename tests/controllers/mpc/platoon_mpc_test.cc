@@ -323,7 +323,9 @@ TEST_P(RandomStatesTest, OptimalPlansSatisfyDynamicsBoundsAndGaps) {
       EXPECT_GE(a, lim.a_min_mps2);
       EXPECT_LE(a, lim.a_max_mps2);
     }
-    if (s.diag.status != SolveStatus::kOptimal) continue;
+    if (s.diag.status != SolveStatus::kOptimal && s.diag.status != SolveStatus::kSolvedWithSlack) continue;
+    // A plan needing AV-HV slack above the tolerance says so.
+    EXPECT_EQ(s.diag.status == SolveStatus::kSolvedWithSlack, s.diag.slack_max_m > cfg.slack_tolerance_m);
     ++optimal;
     const MpcPlan& plan = *mpc.last_plan();
     const int N = c.horizon;
@@ -421,7 +423,8 @@ TEST(PlatoonMpcInfeasible, HvInsideGapAndFasterIsSoftened) {
   obs.hv_v_mps = 24.0;
   obs.hv_v_hist_mps = {24.0, 24.0, 24.0, 24.0};
   const Solved s = StepOnce(&mpc, obs);
-  EXPECT_EQ(s.diag.status, SolveStatus::kOptimal) << s.diag.message;
+  // Solved, but only with AV-HV slack: its own status, not "optimal".
+  EXPECT_EQ(s.diag.status, SolveStatus::kSolvedWithSlack) << s.diag.message;
   EXPECT_FALSE(s.diag.fallback_used);
   EXPECT_GT(s.diag.slack_max_m, 0.1);
   // Running from the HV rather than braking in front of it.
