@@ -89,6 +89,10 @@ std::vector<std::string> VehicleNames(int num_avs) {
   return names;
 }
 
+std::string PairName(std::string_view front, std::string_view back) {
+  return std::string(front) + "_" + std::string(back);
+}
+
 std::string VehicleColumn(std::string_view vehicle, std::string_view suffix) {
   return std::string(vehicle) + std::string(suffix);
 }

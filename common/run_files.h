@@ -35,6 +35,23 @@ inline constexpr const char* kClipMp4 = "clip.mp4";
 
 // The names used in files and tables: av1..avN, hv.
 std::vector<std::string> VehicleNames(int num_avs);
+// A consecutive pair, as metrics.json's per-pair entries and collision events name it:
+// "<front>_<back>", e.g. "av2_hv".
+std::string PairName(std::string_view front, std::string_view back);
+
+// metrics.json's collision record (docs/worlds.md): `ended_by` says how the run ended,
+// `first_collision` is one event or null, `collision_events` every event in order.
+// An event is {t_s, pair, impact_speed_mps}.
+namespace collision {
+inline constexpr const char* kEndedBy = "ended_by";
+inline constexpr const char* kEndedByDuration = "duration";    // ran to duration_s
+inline constexpr const char* kEndedByCollision = "collision";  // on_collision: stop
+inline constexpr const char* kFirst = "first_collision";
+inline constexpr const char* kEvents = "collision_events";
+inline constexpr const char* kTime = "t_s";
+inline constexpr const char* kPair = "pair";
+inline constexpr const char* kImpactSpeed = "impact_speed_mps";
+}  // namespace collision
 
 // trajectory.csv columns. Per-vehicle columns are "<veh><suffix>".
 namespace col {

@@ -14,6 +14,7 @@ add_library(mixsim_sim STATIC
   world_loader.cc
   plugin_loader.cc
   kinematic_plant.cc
+  collisions.cc
   simulation.cc
   metrics.cc
   metric_list.cc

@@ -98,6 +98,13 @@ std::string ComparisonMarkdown(const WorldSpec& world, const std::vector<Compari
   if (!runs.empty()) {
     for (const Section& s : kSections) SectionTable(o, s, world, runs, metrics);
   }
+  for (const ComparisonEntry& r : runs) {
+    if (!r.metrics.stopped_at_collision) continue;
+    const CollisionEvent& e = r.metrics.collision_events.front();
+    o << "\n`" << r.controller << "` stopped at a collision (`on_collision: stop`): " << e.pair_name << " at t = "
+      << FormatFixed(e.t_s, 2) << " s, impact speed " << FormatFixed(e.impact_speed_mps, 2)
+      << " m/s; its figures cover the run up to there.\n";
+  }
   if (!runs.empty() && !runs.front().metrics.max_lateral_m.empty()) {
     o << "\nOn the physics plant a collision is two chassis bodies touching; accelerations are the "
          "realised ones.\n";

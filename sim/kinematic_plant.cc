@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/collisions.h"
+
 namespace mixsim {
 
 double HvSpeedWithinLimits(const HvLimits& lim, double dt_s, double v_mps, double a_prev_mps2,
@@ -10,9 +12,10 @@ double HvSpeedWithinLimits(const HvLimits& lim, double dt_s, double v_mps, doubl
   const double a_wanted = (v_wanted_mps - v_mps) / dt_s;
   const double step = lim.jerk_max_mps3 * dt_s;
   // The previous realised acceleration is within [a_min, a_max] (or the milder one of a
-  // stop), so lo <= hi.
-  const double lo = std::max(lim.a_min_mps2, a_prev_mps2 - step);
-  const double hi = std::min(lim.a_max_mps2, a_prev_mps2 + step);
+  // stop), except after an impact (ResolveContacts): brought back into it, lo <= hi.
+  const double a_prev = std::clamp(a_prev_mps2, lim.a_min_mps2, lim.a_max_mps2);
+  const double lo = std::max(lim.a_min_mps2, a_prev - step);
+  const double hi = std::min(lim.a_max_mps2, a_prev + step);
   const double a = std::clamp(a_wanted, lo, hi);
   // Unclipped, the driver's own speed: v + dt * a would round differently, and a world
   // whose limits never bind keeps its trajectory byte for byte.
@@ -47,6 +50,8 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
   const VehicleLimits& lim = world_.limits;
   const int n = world_.NumAvs();
   applied->av_a_mps2.resize(n);
+  const std::vector<double> av_v_before = s->av_v_mps;
+  const double hv_v_before = s->hv_v_mps;
   for (int i = 0; i < n; ++i) {
     double a = std::clamp(cmd.av_a_mps2[i], lim.a_min_mps2, lim.a_max_mps2);
     applied->av_a_mps2[i] = a;  // the command; a car at rest cannot brake further
@@ -63,10 +68,38 @@ void KinematicPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimSta
   s->hv_p_m += T * s->hv_v_mps;  // (10b)
   s->hv_a_mps2 = (hv_v_next - s->hv_v_mps) / T;
   s->hv_v_mps = hv_v_next;
+  ResolveContacts(s, av_v_before, hv_v_before);
   PushHistory(&s->hv_v_hist_mps, s->hv_v_mps);
   PushHistory(&s->last_av_v_hist_mps, s->av_v_mps[n - 1]);
   s->step += 1;
   s->t_s = static_cast<double>(s->step) * T;
+}
+
+void KinematicPlant::ResolveContacts(SimState* s, const std::vector<double>& av_v_before,
+                                     double hv_v_before) const {
+  const double T = world_.dt_s;
+  const int n = world_.NumAvs();
+  for (int i = 0; i < n; ++i) {
+    if (!(BumperGapM(world_, *s, i) < 0.0)) continue;
+    const bool hv = i + 1 == n;
+    double& p_rear = hv ? s->hv_p_m : s->av_p_m[i + 1];
+    double& v_rear = hv ? s->hv_v_mps : s->av_v_mps[i + 1];
+    double& v_front = s->av_v_mps[i];
+    p_rear = s->av_p_m[i] - world_.avs[i].length_m;  // held at the front vehicle's rear
+    if (!(v_rear > v_front)) continue;  // already parting: only the position is held
+    const double m_front = world_.plant.av.mass_kg;
+    const double m_rear = hv ? world_.plant.hv.mass_kg : world_.plant.av.mass_kg;
+    const double v = (m_front * v_front + m_rear * v_rear) / (m_front + m_rear);
+    v_front = v;
+    v_rear = v;
+    // The realised accelerations are those of the speeds after the impact.
+    s->av_a_mps2[i] = (v_front - av_v_before[i]) / T;
+    if (hv) {
+      s->hv_a_mps2 = (v_rear - hv_v_before) / T;
+    } else {
+      s->av_a_mps2[i + 1] = (v_rear - av_v_before[i + 1]) / T;
+    }
+  }
 }
 
 }  // namespace mixsim

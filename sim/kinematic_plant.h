@@ -15,6 +15,13 @@ double HvSpeedWithinLimits(const HvLimits& limits, double dt_s, double v_mps, do
 // Accelerations are saturated to [a_min, a_max]; speeds never go below 0 (a braking
 // car stops, it does not reverse), and the acceleration that is logged is the one
 // realised. The HV's driver is held to hv.limits (HvSpeedWithinLimits). The plant has no state of its own beyond the vehicles.
+//
+// Vehicles never pass through each other: after the step, front to back, a rear vehicle
+// whose front bumper went past the rear bumper of the vehicle ahead is put back at it
+// (bumper gap 0) and, if it was closing, the two take one common speed, a perfectly
+// inelastic impact conserving momentum with the masses of plant.av / plant.hv
+// (docs/physics.md). The speeds and realised accelerations logged are the ones after
+// the impact. A world without contacts is unchanged, bit for bit.
 class KinematicPlant final : public Plant {
  public:
   explicit KinematicPlant(const WorldSpec& world) : world_(world) {}
@@ -23,6 +30,8 @@ class KinematicPlant final : public Plant {
                Command* applied) override;
 
  private:
+  void ResolveContacts(SimState* s, const std::vector<double>& av_v_before, double hv_v_before) const;
+
   const WorldSpec& world_;
 };
 

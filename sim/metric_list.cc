@@ -30,6 +30,15 @@ Json Number(const MetricDef& d, double v) {
 
 double NaN() { return std::numeric_limits<double>::quiet_NaN(); }
 
+Json EventJson(const CollisionEvent& e) {
+  namespace rc = run_files::collision;
+  Json j = Json::object();
+  j[rc::kTime] = e.t_s;
+  j[rc::kPair] = e.pair_name;
+  j[rc::kImpactSpeed] = e.impact_speed_mps;
+  return j;
+}
+
 std::vector<MetricDef> MakeBuiltin() {
   std::vector<MetricDef> l;
   auto add = [&](MetricDef d) -> MetricDef& { return l.emplace_back(std::move(d)); };
@@ -70,6 +79,13 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return One(m.time_below_delta_s); };
   add(d);
 
+  // The AV-HV slack the plans needed, over time, next to the time the gaps were below Δ.
+  d = {};
+  d.key = "slack_integral_m_s", d.label = "slack integral", d.unit = "m·s", d.decimals = 3;
+  d.section = ReportSection::kSafety;
+  d.values = [](const RunMetrics& m) { return One(m.slack_integral_m_s); };
+  add(d);
+
   d = {};
   d.key = "min_ttc_s", d.label = "min TTC", d.unit = "s", d.shape = MetricShape::kPerPair;
   d.summary = MetricSummary::kLowest, d.section = ReportSection::kSafety, d.non_finite_text = "never closing";
@@ -91,6 +107,30 @@ std::vector<MetricDef> MakeBuiltin() {
   d = {};
   d.key = "collisions", d.label = "collisions", d.integer = true, d.section = ReportSection::kDistanceAndGap;
   d.values = [](const RunMetrics& m) { return Count(m.collisions); };
+  add(d);
+
+  // The collision record (sim/collisions.h; keys: common/run_files.h).
+  namespace rc = run_files::collision;
+  d = {};
+  d.key = rc::kEndedBy, d.label = "ended by", d.in_table = false;
+  d.json = [](const RunMetrics& m, Json* j) {
+    *j = m.stopped_at_collision ? rc::kEndedByCollision : rc::kEndedByDuration;
+  };
+  add(d);
+
+  d = {};
+  d.key = rc::kFirst, d.label = "first collision", d.in_table = false;
+  d.json = [](const RunMetrics& m, Json* j) {
+    *j = m.collision_events.empty() ? Json(nullptr) : EventJson(m.collision_events.front());
+  };
+  add(d);
+
+  d = {};
+  d.key = rc::kEvents, d.label = "collision events", d.in_table = false;
+  d.json = [](const RunMetrics& m, Json* j) {
+    *j = Json::array();
+    for (const CollisionEvent& e : m.collision_events) j->push_back(EventJson(e));
+  };
   add(d);
 
   // The physics plant's road figures (no road to leave on the kinematic plant).
@@ -119,6 +159,12 @@ std::vector<MetricDef> MakeBuiltin() {
   d.key = "solver_failures", d.label = "solver failures", d.integer = true;
   d.section = ReportSection::kDistanceAndGap;
   d.values = [](const RunMetrics& m) { return Count(m.solver_failures); };
+  add(d);
+
+  d = {};
+  d.key = "slack_steps", d.label = "steps with slack", d.integer = true;
+  d.section = ReportSection::kDistanceAndGap;
+  d.values = [](const RunMetrics& m) { return Count(m.slack_steps); };
   add(d);
 
   d = {};
@@ -164,7 +210,9 @@ std::vector<std::string> MetricEntryNames(const MetricDef& d, const std::vector<
       return vehicles;
     case MetricShape::kPerPair: {
       std::vector<std::string> pairs;
-      for (size_t i = 1; i < vehicles.size(); ++i) pairs.push_back(vehicles[i - 1] + "_" + vehicles[i]);
+      for (size_t i = 1; i < vehicles.size(); ++i) {
+        pairs.push_back(run_files::PairName(vehicles[i - 1], vehicles[i]));
+      }
       return pairs;
     }
     case MetricShape::kStats:
@@ -177,6 +225,10 @@ Json MetricsToJson(const WorldSpec& world, const RunMetrics& m, const std::vecto
   const std::vector<std::string> vehicles = run_files::VehicleNames(world.NumAvs());
   Json j = Json::object();
   for (const MetricDef& d : metrics) {
+    if (d.json) {
+      d.json(m, &j[d.key]);
+      continue;
+    }
     const std::vector<double> v = d.values(m);
     if (v.empty()) continue;
     if (d.shape == MetricShape::kScalar) {
@@ -203,6 +255,7 @@ std::string MetricHeading(const MetricDef& d, const std::string& entry) {
 
 std::vector<MetricColumn> MetricColumns(const MetricDef& d, const RunMetrics& m,
                                         const std::vector<std::string>& vehicles) {
+  if (!d.values) return {};  // a JSON-only metric
   const std::vector<double> v = d.values(m);
   if (v.empty()) return {};
   std::vector<MetricColumn> cols;

@@ -48,6 +48,9 @@ struct MetricDef {
   // metric does not apply to the run (the physics plant's road metrics on the
   // kinematic plant): then it is left out of metrics.json, the table and the report.
   std::function<std::vector<double>(const RunMetrics&)> values;
+  // Instead of `values`, for a metric that is not numbers (the collision record): its
+  // metrics.json (and comparison.json) value. Such a metric is in no table.
+  std::function<void(const RunMetrics&, nlohmann::ordered_json* value)> json;
   // The paper's value for the entry named `entry` (a vehicle, pair or stat, or the key
   // for a scalar), NaN where the world lists none. Unset: the paper has no such figure.
   std::function<double(const PaperValues&, const std::string& entry)> paper;

@@ -37,7 +37,9 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   m_.min_gap_av_av_m = inf;
   m_.min_gap_av_hv_m = inf;
   m_.min_gap_m.assign(world.NumAvs(), inf);
-  colliding_.assign(world.NumAvs(), false);
+  m_.collision_events = collisions_.Start(world, s);
+  m_.collisions = static_cast<int>(m_.collision_events.size());
+  tracked_step_ = s.step;
   m_.min_ttc_s.assign(world.NumAvs(), inf);
   m_.max_decel_mps2.assign(world.NumAvs() + 1, 0.0);
   m_.max_jerk_mps3.assign(world.NumAvs() + 1, 0.0);
@@ -61,18 +63,21 @@ void MetricsCollector::Sample(const SimState& s) {
     } else {
       m_.min_gap_av_hv_m = std::min(m_.min_gap_av_hv_m, g[i]);
     }
-    // Positions are front bumpers: the two bodies overlap once the gap is below
-    // the length of the vehicle in front.
-    const bool hit = s.pair_contact.empty() ? g[i] < world_->avs[i].length_m : s.pair_contact[i];
     const double v_front = s.av_v_mps[i];
     const double v_back = i + 1 < n ? s.av_v_mps[i + 1] : s.hv_v_mps;
-    const double bumper_gap = g[i] - world_->avs[i].length_m;
+    const double bumper_gap = BumperGapM(*world_, s, i);
     if (v_back > v_front) {
       m_.min_ttc_s[i] = std::min(m_.min_ttc_s[i], std::max(0.0, bumper_gap) / (v_back - v_front));
     }
-    if (hit && !colliding_[i]) ++m_.collisions;
-    colliding_[i] = hit;
   }
+  TrackCollisions(s);
+}
+
+void MetricsCollector::TrackCollisions(const SimState& s) {
+  if (s.step <= tracked_step_) return;  // t_0 was seen by OnStart
+  tracked_step_ = s.step;
+  for (CollisionEvent& e : collisions_.Next(s)) m_.collision_events.push_back(std::move(e));
+  m_.collisions = static_cast<int>(m_.collision_events.size());
 }
 
 bool MetricsCollector::SampleRoad(const SimState& s) {
@@ -98,7 +103,9 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   const std::vector<double> g = Gaps(before);
   if (*std::min_element(g.begin(), g.end()) < world_->delta_m) ++steps_below_delta_;
   controller_times_.push_back(rec.controller_time_s);
-  if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;
+  if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;  // solved_with_slack is a success
+  if (rec.diagnostics.status == SolveStatus::kSolvedWithSlack) ++m_.slack_steps;
+  m_.slack_integral_m_s += rec.diagnostics.slack_max_m * world_->dt_s;
   if (rec.diagnostics.fallback_used) ++m_.fallback_steps;
   m_.slack_max_m = std::max(m_.slack_max_m, rec.diagnostics.slack_max_m);
 }

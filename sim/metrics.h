@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/run_files.h"
+#include "sim/collisions.h"
 #include "sim/simulation.h"
 
 namespace mixsim {
@@ -23,9 +24,14 @@ struct RunMetrics {
   double min_gap_av_hv_m = 0.0;
   std::vector<double> min_gap_m;   // per consecutive pair, front to back
   double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ
-  // Events: a gap falling below the front vehicle's length, or, on a plant with bodies
-  // (SimState::pair_contact), two chassis starting to touch.
+  // Σ_k slack_max_m · dt over the steps: how much AV-HV gap slack the plans needed, m·s.
+  double slack_integral_m_s = 0.0;
+  int slack_steps = 0;  // steps whose status was solved_with_slack
+  // Every pair coming into contact (sim/collisions.h), in order; `collisions` is
+  // their number.
+  std::vector<CollisionEvent> collision_events;
   int collisions = 0;
+  bool stopped_at_collision = false;  // on_collision: stop ended the run (set by the caller)
   // Per consecutive pair: min over states of bumper gap / closing speed while closing
   // (inf if never closing). Per vehicle (av1..avN, hv): the largest deceleration and
   // the largest |jerk| from one period's acceleration to the next.
@@ -39,7 +45,7 @@ struct RunMetrics {
   std::vector<double> max_lateral_m;
   double off_road_s = 0.0;  // time during which any vehicle was off the road
   TimingStats controller_time;
-  int solver_failures = 0;         // steps whose status was not a success
+  int solver_failures = 0;         // steps whose status was not a success (IsSuccess)
   int fallback_steps = 0;
   double slack_max_m = 0.0;
   std::int64_t steps = 0;
@@ -60,13 +66,15 @@ class MetricsCollector final : public RunObserver {
 
  private:
   void Sample(const SimState& s);
+  void TrackCollisions(const SimState& s);
   void SampleAcceleration(const SimState& s);
   bool SampleRoad(const SimState& s);  // true if a vehicle is off the road
 
   const WorldSpec* world_ = nullptr;
   RunMetrics m_;
   std::vector<double> p0_;
-  std::vector<bool> colliding_;
+  CollisionTracker collisions_;
+  std::int64_t tracked_step_ = 0;  // the last state the tracker has seen
   std::vector<double> prev_a_;
   bool have_prev_a_ = false;
   std::vector<double> controller_times_;

@@ -143,6 +143,11 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m, const std:
   std::string o = world.name + " | controller " + world.controller.name + " | plant " + world.plant.type + " | " +
                   std::to_string(m.steps) + " steps, " + FormatFixed(m.sim_time_s, 1) + " s simulated in " +
                   FormatFixed(m.wall_time_s, 2) + " s\n";
+  if (!m.collision_events.empty()) {
+    const CollisionEvent& e = m.collision_events.front();
+    o += std::string(m.stopped_at_collision ? "  stopped at a collision: " : "  first collision: ") + e.pair_name +
+         " at t = " + FormatFixed(e.t_s, 2) + " s, impact speed " + FormatFixed(e.impact_speed_mps, 2) + " m/s\n";
+  }
   // Pads to a width in characters, not bytes: labels carry Δ, ², ³.
   const auto pad = [](const std::string& s, size_t width, bool right) {
     size_t chars = 0;

@@ -42,6 +42,7 @@ RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugi
   RunToEnd(&sim, world, {&metrics, &log}, progress);
   RunResult r;
   r.metrics = metrics.metrics();
+  r.metrics.stopped_at_collision = sim.StoppedAtCollision();
   r.metrics.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ManifestInfo info;

@@ -49,8 +49,9 @@ struct SimState {
   History4 hv_v_hist_mps{};       // v^H_k .. v^H_{k-3}
   History4 last_av_v_hist_mps{};  // v^{N_a}_k .. v^{N_a}_{k-3}
   std::vector<VehicleTelemetry> telemetry;  // av1..avN, hv; physics plants only
-  // Per consecutive pair (front to back): chassis bodies touching at t_k. Empty when
-  // the plant has no bodies; then a collision is a gap below the front vehicle's length.
+  // Per consecutive pair (front to back): chassis bodies touching in any physics step of
+  // the period that ended at t_k. Empty when the plant has no bodies; then contact is a
+  // bumper gap below 0 (sim/collisions.h).
   std::vector<bool> pair_contact;
   DriverState driver;   // the HV driver's memory and random stream
   LowLevelState low_level;

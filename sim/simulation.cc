@@ -15,6 +15,8 @@ void Simulation::Reset() {
   plant_->Reset(&state_);
   driver_->Reset(Perceive(), &state_.driver);
   controller_->Reset();
+  const bool collided = !collisions_.Start(world_, state_).empty();
+  stopped_at_collision_ = collided && world_.StopsAtCollision();
 }
 
 DriverInput Simulation::Perceive() const {
@@ -68,6 +70,8 @@ const StepRecord& Simulation::Step() {
   plant_->Advance(cmd_, hv, &state_, &record_.command);
   record_.hv_a_mps2 = state_.hv_a_mps2;
   record_.hv_a_cmd_mps2 = hv.a_mps2;
+  const bool collided = !collisions_.Next(state_).empty();
+  if (collided && world_.StopsAtCollision()) stopped_at_collision_ = true;
   return record_;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "controllers/api/controller.h"
+#include "sim/collisions.h"
 #include "sim/plant.h"
 #include "sim/sim_state.h"
 #include "sim/world_spec.h"
@@ -32,7 +33,10 @@ class Simulation {
   // Restores t = 0 exactly: the plant (vehicles and its low level), the driver's state
   // and the controller (Controller::Reset), so a rerun gives the same bytes.
   void Reset();
-  bool Done() const { return state_.step >= world_.Steps(); }
+  // At the world's end, or, with on_collision: stop, once a state shows a collision
+  // (sim/collisions.h): the run ends right after the step that made it.
+  bool Done() const { return state_.step >= world_.Steps() || stopped_at_collision_; }
+  bool StoppedAtCollision() const { return stopped_at_collision_; }
   // One control step; returns what was done.
   const StepRecord& Step();
   const SimState& state() const { return state_; }
@@ -51,6 +55,8 @@ class Simulation {
   Command cmd_;
   StepRecord record_;
   int preview_steps_ = 1;
+  CollisionTracker collisions_;
+  bool stopped_at_collision_ = false;
 };
 
 // Runs the world to its end, calling each observer; `progress` (if set) gets the

@@ -388,6 +388,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
                              Num(w.duration_s));
   }
   w.seed = static_cast<std::uint64_t>(r.Int("seed", 0, 0));
+  w.on_collision = r.Choice("on_collision", w.on_collision, {"stop", "continue"});
 
   r.Require("platoon", "a map with the AVs");
   r.Use("platoon");

@@ -103,6 +103,11 @@ struct WorldSpec {
   double duration_s = 0.0;
   std::uint64_t seed = 0;
 
+  // What a collision (sim/collisions.h) does to the run: `stop` ends it right after the
+  // step that made it, with everything up to that state logged; `continue` goes on.
+  std::string on_collision = "stop";  // stop | continue
+  bool StopsAtCollision() const { return on_collision == "stop"; }
+
   double delta_m = 10.0;  // minimum gap Δ between consecutive vehicles
   VehicleLimits limits;
   std::vector<VehicleSpec> avs;  // leader first

@@ -28,6 +28,15 @@ foreach(bad bad_version bad_size no_symbol wrong_name)
     LIBRARY_OUTPUT_DIRECTORY ${MIXSIM_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
   add_dependencies(plugin_loader_test mixsim_controller_${bad})
 endforeach()
+# A controller for tests (brakes on cue, reports slack), in the same directory.
+add_library(mixsim_controller_brake_test MODULE sim/plugins/brake_test.cc)
+target_link_libraries(mixsim_controller_brake_test PRIVATE mixsim_controller_api)
+set_target_properties(mixsim_controller_brake_test PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${MIXSIM_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+# Collisions are events, slack is a status (issue 11), on both plants.
+mixsim_add_test(collision_test SOURCES sim/collision_test.cc LIBS mixsim_sim)
+add_dependencies(collision_test mixsim_controller_brake_test)
+target_compile_definitions(collision_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
 configure_file(sim/plugins/not_elf.txt ${MIXSIM_TEST_PLUGIN_DIR}/mixsim_controller_not_elf.so COPYONLY)
 target_compile_definitions(plugin_loader_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
 mixsim_add_test(gp_test SOURCES models/gp_test.cc LIBS mixsim_models)

@@ -33,8 +33,6 @@ void BulletPlant::Observe(SimState* s) const {
     t.ride_height_m = physics_->Height(i);
     t.wheels_in_contact = physics_->WheelsInContact(i);
   }
-  s->pair_contact.assign(n, false);
-  for (int i = 0; i < n; ++i) s->pair_contact[i] = physics_->Touching(i, i + 1);
 }
 
 void BulletPlant::Reset(SimState* s) {
@@ -61,6 +59,7 @@ void BulletPlant::Reset(SimState* s) {
   s->hv_a_mps2 = 0.0;
   s->telemetry.assign(n + 1, VehicleTelemetry{});
   Observe(s);
+  s->pair_contact.assign(n, false);  // no physics step yet
   s->hv_v_hist_mps.fill(world_.hv.v0_mps);
   s->last_av_v_hist_mps.fill(world_.avs.back().v0_mps);
 }
@@ -90,6 +89,10 @@ void BulletPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimState*
   const double lag = std::min(1.0, dt / world_.plant.hv_pedal_lag_s);
   const HvLimits& hl = world_.hv_limits;
   const double jerk_step = hl.jerk_max_mps3 * dt;
+  // A pair is in contact at t_{k+1} if its bodies touched in any physics step of the
+  // period: an impact is over in a few milliseconds and the bodies may have parted by
+  // the period's end.
+  std::vector<bool> touched(n, false);
   for (int k = 0; k < substeps_; ++k) {
     const double v_desired_now = hv_v_desired_start + hv_a_desired * dt * (k + 1);
     // What the driver's foot asks of the drivetrain is held to hv.limits: the
@@ -106,8 +109,10 @@ void BulletPlant::Advance(const Command& cmd, const DesiredMotion& hv, SimState*
       physics_->SetPedals(i, pd.throttle, pd.brake);
     }
     physics_->Step();
+    for (int i = 0; i < n; ++i) touched[i] = touched[i] || physics_->Touching(i, i + 1);
   }
   Observe(s);
+  s->pair_contact = touched;
   for (int i = 0; i < n; ++i) s->av_a_mps2[i] = (s->av_v_mps[i] - v0[i]) / T;
   s->hv_a_mps2 = (s->hv_v_mps - v0[n]) / T;
   for (int i = 0; i <= n; ++i) {

@@ -14,7 +14,8 @@ namespace mixsim {
 // acceleration (saturated to the limits) with AccelController; the HV follows the speed
 // ramp its driver wants (DesiredMotion) through a first-order pedal reaction lag, the
 // HV's low level, not its driver. Logged accelerations are realised ones; commands and
-// pedals are in SimState::telemetry. The low-level state is in SimState::low_level;
+// pedals are in SimState::telemetry; SimState::pair_contact says which chassis touched
+// during the period. The low-level state is in SimState::low_level;
 // the bodies are rebuilt by Reset().
 class BulletPlant final : public Plant {
  public:

@@ -73,7 +73,7 @@ TEST(WorldLoader, CountAndSpacingBuildThePlatoon) {
 TEST(WorldLoader, UnknownKey) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\nhorizon: 3")),
             "w.yaml:3:1: horizon: unknown key; expected one of name, description, dt_s, "
-            "duration_s, seed, platoon, hv, reference, controller, plant, output, paper, got "
+            "duration_s, seed, on_collision, platoon, hv, reference, controller, plant, output, paper, got "
             "'horizon'");
 }
 
@@ -97,6 +97,21 @@ TEST(WorldLoader, OutOfRange) {
             "w.yaml:15:23: reference.steps[0].v_mps: expected a number >= 0, got -5");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "p0_m: -24", "p0_m: -5")),
             "w.yaml:10:12: hv.p0_m: expected a position behind the last AV (< -12), got -5");
+}
+
+TEST(WorldLoader, OnCollisionStopsByDefaultOrContinues) {
+  EXPECT_EQ(ParseWorld(kWorld, "w.yaml", ".").on_collision, "stop");
+  EXPECT_TRUE(ParseWorld(kWorld, "w.yaml", ".").StopsAtCollision());
+  const WorldSpec c = ParseWorld(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\non_collision: continue"), "w.yaml", ".");
+  EXPECT_EQ(c.on_collision, "continue");
+  EXPECT_FALSE(c.StopsAtCollision());
+  EXPECT_TRUE(ParseWorld(kWorld, "w.yaml", ".", {"on_collision=stop"}).StopsAtCollision());
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\non_collision: bounce")),
+            "w.yaml:3:15: on_collision: expected stop or continue, got 'bounce'");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\non_collision: [stop]")),
+            "w.yaml:3:15: on_collision: expected stop or continue, got a list");
+  EXPECT_EQ(ErrorOf(kWorld, {"on_collision=off"}),
+            "--set on_collision: on_collision: expected stop or continue, got 'off'");
 }
 
 TEST(WorldLoader, DuplicateKey) {
