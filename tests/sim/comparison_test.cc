@@ -97,7 +97,8 @@ TEST(PhysicsComparison, TestTrack) {
   EXPECT_EQ(nom.off_road_s + gp.off_road_s, 0.0);
   const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml", {"hv.limits=none"});
   const std::string md = ComparisonMarkdown(w, r);
-  EXPECT_NE(md.find("| controller | time below Δ [s] | min TTC [s] | max decel [m/s²] | max jerk [m/s³] | "
+  EXPECT_NE(md.find("| controller | time below Δ [s] | slack integral [m·s] | min TTC [s] | max decel [m/s²] | "
+                    "max jerk [m/s³] | "
                     "max lateral [m] | off road [s] |"),
             std::string::npos)
       << md;

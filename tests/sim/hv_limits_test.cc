@@ -128,12 +128,15 @@ struct Realised {
 // Over trajectory.csv: the largest and smallest hv_a_mps2 and the largest |jerk| between
 // consecutive rows. Row k's acceleration is over [t_k, t_{k+1}]. A car that comes to a
 // stop loses its braking force at once, so the jerk into a step that ends at rest and
-// out of one that starts at rest is not the vehicle's to limit and is left out.
-Realised FromTrajectory(const std::string& csv, double dt) {
+// out of one that starts at rest is not the vehicle's to limit and is left out. Nor is
+// the impact of a run that stopped at a collision (its last step, `stopped_at_collision`):
+// the kinematic plant makes it perfectly inelastic (docs/physics.md).
+Realised FromTrajectory(const std::string& csv, double dt, bool stopped_at_collision = false) {
   const CsvTable t = CsvTable::Parse(csv, "trajectory.csv");
   const int ca = t.Require("hv_a_mps2", "hv_a_mps2"), cv = t.Require("hv_v_mps", "hv_v_mps");
   Realised r;
-  for (std::size_t k = 0; k + 1 < t.num_rows(); ++k) {
+  const std::size_t steps = t.num_rows() - 1 - (stopped_at_collision ? 1 : 0);
+  for (std::size_t k = 0; k < steps; ++k) {
     const double a = t.Number(k, ca);
     r.max_a = std::max(r.max_a, a);
     r.min_a = std::min(r.min_a, a);
@@ -161,7 +164,8 @@ TEST(HvLimits, SampledHumansStayWithinTheLimitsOnEmergencyBraking) {
   Realised all;
   for (int seed = 1; seed <= 100; ++seed) {
     const WorldSpec w = LoadWorld(path, SampledHuman(seed));
-    const Realised r = FromTrajectory(RunWorld(w, kPlugins).files.at("trajectory.csv"), w.dt_s);
+    const RunResult run = RunWorld(w, kPlugins);
+    const Realised r = FromTrajectory(run.files.at("trajectory.csv"), w.dt_s, run.metrics.stopped_at_collision);
     EXPECT_LE(r.max_a, lim.a_max_mps2 + 1e-9) << "seed " << seed;
     EXPECT_GE(r.min_a, lim.a_min_mps2 - 1e-9) << "seed " << seed;
     EXPECT_LE(r.max_abs_jerk, lim.jerk_max_mps3 * (1 + 1e-9)) << "seed " << seed;

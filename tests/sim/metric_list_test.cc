@@ -66,7 +66,7 @@ TEST(MetricList, AMetricAddedAsAFixtureAppearsEverywhere) {
       << MetricsTable(w, m, list);
   const std::string md = ComparisonMarkdown(w, {{"acc", m}}, list);
   EXPECT_NE(md.find("| max jerk [m/s³] | fixture headway [s] |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| acc | 0.0 | 4.25 | 3.00 | 6.0 | 1.20 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| acc | 0.0 | 0.000 | 4.25 | 3.00 | 6.0 | 1.20 |"), std::string::npos) << md;
   const nlohmann::json cj = nlohmann::json::parse(ComparisonJson(w, {{"acc", m}}, list));
   EXPECT_EQ(cj.at("acc").at("fixture_headway_s").at("av2_hv").get<double>(), 1.3);
   const std::string html = render::HtmlReport(md, {});

@@ -109,7 +109,7 @@ TEST(WorldLoader, OnCollisionStopsByDefaultOrContinues) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\non_collision: bounce")),
             "w.yaml:3:15: on_collision: expected stop or continue, got 'bounce'");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\non_collision: [stop]")),
-            "w.yaml:3:15: on_collision: expected stop or continue, got a list");
+            "w.yaml:3:15: on_collision: expected a scalar, got a list");
   EXPECT_EQ(ErrorOf(kWorld, {"on_collision=off"}),
             "--set on_collision: on_collision: expected stop or continue, got 'off'");
 }
