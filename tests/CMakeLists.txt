@@ -37,6 +37,8 @@ set_target_properties(mixsim_controller_brake_test PROPERTIES PREFIX ""
 mixsim_add_test(collision_test SOURCES sim/collision_test.cc LIBS mixsim_sim)
 add_dependencies(collision_test mixsim_controller_brake_test)
 target_compile_definitions(collision_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
+add_dependencies(cli_test mixsim_controller_brake_test)
+target_compile_definitions(cli_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
 configure_file(sim/plugins/not_elf.txt ${MIXSIM_TEST_PLUGIN_DIR}/mixsim_controller_not_elf.so COPYONLY)
 target_compile_definitions(plugin_loader_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
 mixsim_add_test(gp_test SOURCES models/gp_test.cc LIBS mixsim_models)

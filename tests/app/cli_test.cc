@@ -51,6 +51,31 @@ reference: {type: steps, initial_mps: 10}
 controller: {name: acc}
 )";
 
+// A run that stops at a collision is a result, not an error (docs/worlds.md): exit 0,
+// every file written and committed, the table says where it stopped.
+TEST_F(Cli, RunStoppedAtACollisionExitsZeroAndSaysSo) {
+  const std::string w = World("w.yaml", R"(dt_s: 0.1
+duration_s: 3
+platoon:
+  length_m: 5
+  avs: [{p0_m: 0, v0_mps: 10}, {p0_m: -15, v0_mps: 10}]
+hv: {p0_m: -30, v0_mps: 20, length_m: 5, limits: none, driver: {type: arx, c: [-1, 0, 0, 0], b: [0, 0, 0, 0]}}
+reference: {type: steps, initial_mps: 10}
+controller: {name: brake_test}
+)");
+  const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string() + " --plugin-dir " + MIXSIM_TEST_PLUGIN_DIR);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\n  stopped at a collision: av2_hv at t = 0.90 s, impact speed 13.20 m/s\n"), std::string::npos)
+      << r.out;
+  for (const char* f : {"trajectory.csv", "timing.csv", "metrics.json", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "out" / f)) << f;
+  }
+  std::ifstream in(dir_ / "out" / "metrics.json");
+  const std::string metrics((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(metrics.find("\"ended_by\": \"collision\""), std::string::npos) << metrics;
+  EXPECT_EQ(Leftovers(), std::vector<std::string>{"out"});
+}
+
 TEST_F(Cli, RunWritesEveryFileAndATable) {
   const std::string w = World("w.yaml", kAccWorld);
   const Result r = Mixsim("run " + w + " --out " + (dir_ / "out").string());
