@@ -18,15 +18,16 @@ platoon:
 hv:
   p0_m: -24
   v0_mps: 0
-  # The learned driver with the FITC GP's mean: on stop-and-go below 10 m/s the exact GP's mean
-  # lags the platoon by ~170 m (little training data there) and the ARX alone overshoots every
-  # start, so the platoon runs off the track; FITC also has the better rollout RMSE (docs/hv_model.md).
-  driver: {type: arx_gp, model: ../models/hv_hitl.yaml, gp: fitc, mode: mean}
+  # The gap-aware human fitted in closed loop on the HITL logs (IDM with a reaction delay, pooled
+  # profile, its mean; docs/hv_model.md), held to the Jeep's limits (hv.limits; docs/physics.md).
+  # The paper's ARX+GP human: worlds/paper/ (docs/reproduction.md).
+  driver: {type: idm, model: ../models/human_hitl.yaml, profile: pooled, mode: mean}
 
-# Stop-and-go: three stops and two crawls (~800 m at the reference; the MPCs run ~70 m further,
-# pushed ahead by the human behind).
+# Stop-and-go: three stops and two crawls (~800 m at the reference; the leader obeys it as a
+# ceiling and, tracking it with the MPC's lag, drives ~650 m).
 reference:
   type: linear
+  limit: ceiling   # the jam ahead: the leader may not be faster than it (docs/worlds.md)
   points:
     - {t_s: 0, v_mps: 0}
     - {t_s: 8, v_mps: 7}
@@ -51,7 +52,7 @@ controller:
   params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10}
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {model: ../models/hv_hitl.yaml, gp: fitc, p_def: 0.95}
+    gp_mpc: {p_def: 0.95}
 
 plant:
   type: bullet

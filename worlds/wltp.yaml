@@ -16,13 +16,10 @@ platoon:
 hv:
   p0_m: -24
   v0_mps: 0
-  # The learned ARX+GP driver (eq. 10a) with the exact GP's mean, as the paper's simulations drove
-  # the HV; `{type: arx}` is eq. (2) alone. See docs/hv_model.md for how well each matches humans.
-  driver: {type: arx_gp, model: ../models/hv_hitl.yaml, gp: exact, mode: mean}
-  # The paper's human has no vehicle limits (its ARX+GP asks for up to +-53 m/s^2 here): kept
-  # unlimited so this world reproduces the paper's set-up. Without this line the HV is held to
-  # the Jeep's limits (docs/worlds.md, hv.limits; docs/physics.md).
-  limits: none
+  # The gap-aware human fitted in closed loop on the HITL logs (IDM with a reaction delay, pooled
+  # profile, its mean; docs/hv_model.md), held to the Jeep's limits (hv.limits; docs/physics.md).
+  # The paper's ARX+GP human: worlds/paper/ (docs/reproduction.md).
+  driver: {type: idm, model: ../models/human_hitl.yaml, profile: pooled, mode: mean}
 
 reference:
   type: wltp
@@ -36,7 +33,7 @@ controller:
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {model: ../models/hv_hitl.yaml, gp: fitc, p_def: 0.95}
+    gp_mpc: {p_def: 0.95}   # the driver's disturbance is the variance (controllers/README.md)
 
 plant: {type: kinematic}
 
