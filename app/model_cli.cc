@@ -10,8 +10,9 @@ class TrainCli final : public CliCommand {
  public:
   CLI::App* Register(CLI::App* app) override {
     CLI::App* cmd = app->add_subcommand("train", "Train a human-driver model on driving logs");
-    cmd->add_option("--type", a_.type, "Model: arx_gp (eq. 10a) or idm (closed-loop IDM, profiles, OU)")
-        ->capture_default_str()->check(CLI::IsMember({"arx_gp", "idm"}));
+    cmd->add_option("--type", a_.type, "Model: arx_gp (eq. 10a), idm (closed-loop IDM, profiles, OU) or "
+                    "gap_learned (idm plus a correction fitted on rollout error)")
+        ->capture_default_str()->check(CLI::IsMember({"arx_gp", "idm", "gap_learned"}));
     cmd->add_option("--runs", a_.runs, "Run CSVs (data/hitl/ format)")->required()->expected(1, -1);
     cmd->add_option("--out", a_.out, "Model file to write (YAML)")->required();
     cmd->add_option("--inducing", a_.inducing, "FITC inducing points")->capture_default_str()
@@ -21,7 +22,7 @@ class TrainCli final : public CliCommand {
     cmd->add_option("--restarts", a_.restarts, "Hyperparameter optimiser restarts")
         ->capture_default_str()->check(CLI::Range(1, 100));
     seed_ = cmd->add_option("--seed", a_.seed, "Seed for restarts and k-means (arx_gp, default 1) or the "
-                            "optimiser (idm, default 42)");
+                            "optimiser (idm and gap_learned, default 42)");
     cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
     return cmd;
   }
@@ -46,7 +47,7 @@ class EvaluateCli final : public CliCommand {
                   "Also retrain without each run and score it (slow: one training per run)");
     cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
     cmd->add_option("--profile", a_.profile,
-                    "idm models: pooled, or auto (the driver named by the run's file, else pooled)")
+                    "idm and gap_learned models: pooled, or auto (the driver named by the run's file, else pooled)")
         ->capture_default_str()->check(CLI::IsMember({"pooled", "auto"}));
     return cmd;
   }

@@ -5,12 +5,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 
 #include "common/error.h"
 #include "models/arx_gp/evaluation.h"
 #include "models/arx_gp/model_file.h"
 #include "models/arx_gp/training.h"
+#include "models/gap_learned/evaluation.h"
+#include "models/gap_learned/model_file.h"
+#include "models/gap_learned/training.h"
 #include "models/idm/evaluation.h"
 #include "models/idm/model_file.h"
 #include "models/idm/training.h"
@@ -103,18 +107,43 @@ int TrainIdm(const TrainArgs& a, const std::vector<HitlRun>& runs) {
   return 0;
 }
 
-int EvaluateIdm(const EvaluateArgs& a, const std::vector<HitlRun>& runs) {
-  const HumanModel model = ReadHumanModel(a.model);
+GapLearnedTrainOptions GapLearnedOptions(std::uint64_t seed) {
+  GapLearnedTrainOptions o;
+  o.idm = IdmOptions(seed);
+  return o;
+}
+
+int TrainGapLearned(const TrainArgs& a, const std::vector<HitlRun>& runs) {
+  GapLearnedTrainReport report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GapLearnedModel model = TrainGapLearnedModel(runs, GapLearnedOptions(a.seed_given ? a.seed : 42), &report);
+  for (const std::string& line : report.log) std::cout << line << "\n";
+  WriteAtomically(a.out, GapLearnedModelToYaml(model), "model file");
+  std::printf("trained on %zu runs in %.1f s; wrote %s\n", runs.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
+  return 0;
+}
+
+// Evaluation of a model of the human-model kind (idm, gap_learned): its nominal part,
+// its drivers, and how to retrain it without a run.
+struct HumanModelUnderTest {
+  std::string type;
+  HumanModel nominal;
+  ProfileDriverMaker make;
+  std::function<IdmLeaveOneOut(const std::vector<HitlRun>&)> leave_one_out;
+};
+
+int EvaluateHuman(const EvaluateArgs& a, const HumanModelUnderTest& m, const std::vector<HitlRun>& runs) {
   IdmEvaluationReport report;
   report.model = a.model;
   report.profile = a.profile;
   const ProfileChoice choice = a.profile == "auto" ? ProfileChoice::kAuto : ProfileChoice::kPooled;
-  report.set = EvaluateIdmModel(model, runs, choice);
+  report.set = EvaluateHumanModel(m.nominal, m.make, runs, choice);
   PrintIdmSet("Closed loop on the given runs (speed [m/s], gap [m], min gap [m], max abs a [m/s^2])", report.set);
   report.has_leave_one_out = a.leave_one_out;
   if (a.leave_one_out) {
     std::fprintf(stderr, "leave-one-run-out: %zu trainings\n", runs.size());
-    report.leave_one_out = LeaveOneRunOutIdm(runs, IdmOptions(model.provenance.seed));
+    report.leave_one_out = m.leave_one_out(runs);
     std::printf("\n");
     PrintIdmSet("Leave-one-run-out, pooled profile: each run by a model trained on the others",
                 report.leave_one_out.pooled_profile);
@@ -122,8 +151,24 @@ int EvaluateIdm(const EvaluateArgs& a, const std::vector<HitlRun>& runs) {
     PrintIdmSet("Leave-one-run-out, driver profile (pooled when the driver has no other run)",
                 report.leave_one_out.driver_profile);
   }
-  if (!a.json.empty()) WriteAtomically(a.json, IdmEvaluationJson(report), "evaluation file");
+  if (!a.json.empty()) WriteAtomically(a.json, HumanEvaluationJson(report, m.type), "evaluation file");
   return 0;
+}
+
+HumanModelUnderTest IdmUnderTest(const std::string& path) {
+  HumanModel model = ReadHumanModel(path);
+  const std::uint64_t seed = model.provenance.seed;
+  ProfileDriverMaker make = IdmProfileDrivers(model);
+  return {"idm", std::move(model), std::move(make),
+          [seed](const std::vector<HitlRun>& runs) { return LeaveOneRunOutIdm(runs, IdmOptions(seed)); }};
+}
+
+HumanModelUnderTest GapLearnedUnderTest(const std::string& path) {
+  const GapLearnedModel model = ReadGapLearnedModel(path);
+  const std::uint64_t seed = model.nominal.provenance.seed;
+  return {"gap_learned", model.nominal, GapLearnedProfileDrivers(model), [seed](const std::vector<HitlRun>& runs) {
+            return LeaveOneRunOutGapLearned(runs, GapLearnedOptions(seed));
+          }};
 }
 
 }  // namespace
@@ -132,6 +177,7 @@ int TrainCommand(const TrainArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);
   if (a.type == "idm") return TrainIdm(a, runs);
+  if (a.type == "gap_learned") return TrainGapLearned(a, runs);
   HvTrainReport report;
   const auto t0 = std::chrono::steady_clock::now();
   const HvModel model = TrainHvModel(runs, TrainOptions(a.inducing, a.subsample, a.restarts, a.seed), &report);
@@ -145,8 +191,12 @@ int TrainCommand(const TrainArgs& a) {
 
 int EvaluateCommand(const EvaluateArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
-  if (ModelFileFormat(a.model) == std::string(kHumanModelFormat)) {
-    return EvaluateIdm(a, LoadRuns(a.runs, a.keep_collisions));
+  const std::optional<std::string> format = ModelFileFormat(a.model);
+  if (format == std::string(kHumanModelFormat)) {
+    return EvaluateHuman(a, IdmUnderTest(a.model), LoadRuns(a.runs, a.keep_collisions));
+  }
+  if (format == std::string(kGapLearnedModelFormat)) {
+    return EvaluateHuman(a, GapLearnedUnderTest(a.model), LoadRuns(a.runs, a.keep_collisions));
   }
   const HvModel model = ReadHvModel(a.model);
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);

@@ -8,14 +8,14 @@
 namespace mixsim {
 
 struct TrainArgs {
-  std::string type = "arx_gp";  // arx_gp | idm
+  std::string type = "arx_gp";  // arx_gp | idm | gap_learned
   std::vector<std::string> runs;
   std::string out;
   int inducing = 20;
   int subsample = 5;
   int restarts = 5;
   std::uint64_t seed = 1;
-  bool seed_given = false;  // idm's default seed is 42 (docs/hv_model.md)
+  bool seed_given = false;  // idm's and gap_learned's default seed is 42 (docs/hv_model.md)
   bool keep_collisions = false;
 };
 int TrainCommand(const TrainArgs& a);
@@ -26,7 +26,7 @@ struct EvaluateArgs {
   std::string json;
   bool leave_one_out = false;  // retrain without each run, evaluate on it
   bool keep_collisions = false;
-  std::string profile = "pooled";  // idm models: pooled | auto
+  std::string profile = "pooled";  // idm and gap_learned models: pooled | auto
 };
 int EvaluateCommand(const EvaluateArgs& a);
 

@@ -1,5 +1,5 @@
 # models/: human-driver models and learning. No simulator or controller types.
-# One folder per driver type (arx/, arx_gp/, idm/), each an entry of the factory table in
+# One folder per driver type (arx/, arx_gp/, idm/, gap_learned/), each an entry of the factory table in
 # driver_factory.cc; gp*, hitl_data are shared by the learned types.
 add_library(mixsim_models STATIC
   driver_factory.cc
@@ -19,6 +19,8 @@ target_sources(mixsim_models PRIVATE
   arx_gp/training.cc arx_gp/evaluation.cc
   closed_loop.cc
   idm/idm_driver.cc idm/idm_params_io.cc idm/model_file.cc idm/driver_type.cc idm/training.cc
-  idm/evaluation.cc)
+  idm/evaluation.cc
+  gap_learned/correction.cc gap_learned/gap_learned_driver.cc gap_learned/model_file.cc
+  gap_learned/driver_type.cc gap_learned/training.cc gap_learned/evaluation.cc)
 target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp
   nlohmann_json::nlohmann_json)

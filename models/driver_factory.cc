@@ -6,13 +6,15 @@
 
 #include "models/arx/driver_type.h"
 #include "models/arx_gp/driver_type.h"
+#include "models/gap_learned/driver_type.h"
 #include "models/idm/driver_type.h"
 
 namespace mixsim {
 namespace {
 
 // The factory table: one entry per folder of models/ that holds a driver type.
-const std::array<DriverType, 3> kTypes = {ArxDriverType(), ArxGpDriverType(), IdmDriverType()};
+const std::array<DriverType, 4> kTypes = {ArxDriverType(), ArxGpDriverType(), IdmDriverType(),
+                                          GapLearnedDriverType()};
 
 const DriverType* Find(std::string_view name) {
   for (const DriverType& t : kTypes) {
@@ -35,7 +37,7 @@ DriverSpec ReadDriverSpec(const Params& params) {
            "a driver is chosen by 'type' now; write {type: arx} for eq. (2) or {type: arx_gp, "
            "model: <file>} for a learned model (docs/worlds.md)");
   }
-  r.Require("type", "the driver type (arx, arx_gp or idm)");
+  r.Require("type", "the driver type (arx, arx_gp, idm or gap_learned)");
   DriverSpec spec;
   spec.type = r.Choice("type", "", names);
   spec.config = Find(spec.type)->read(&r);

@@ -8,29 +8,24 @@
 namespace mixsim {
 namespace {
 
+void ReadModeAndLimits(ParamReader* r, IdmDriverOptions* o) {
+  o->sample = r->Choice("mode", "mean", {"mean", "sample"}) == "sample";
+  o->limits.a_min_mps2 = r->Double("vehicle_a_min_mps2", o->limits.a_min_mps2, -100.0, -1e-9);
+  o->limits.a_max_mps2 = r->PositiveDouble("vehicle_a_max_mps2", o->limits.a_max_mps2);
+}
+
 std::shared_ptr<const DriverConfig> Read(ParamReader* r) {
   auto c = std::make_shared<IdmDriverConfig>();
   IdmDriverOptions& o = c->options;
   if (r->Has("model")) {
     c->model_path = r->Path("model", "");
-    c->model = std::make_shared<const HumanModel>(ReadHumanModel(c->model_path));
-    std::vector<std::string> choices = {"pooled", "sample"};
-    for (const auto& [name, p] : c->model->profiles) choices.push_back(name);
-    c->profile = r->Choice("profile", "pooled", choices);
-    if (c->profile == "sample" && c->model->profiles.empty()) {
-      r->Fail("profile", "the model file has no driver profiles to sample from; use pooled");
-    }
-    o.params = c->profile == "pooled" || c->profile == "sample" ? c->model->pooled : c->model->profiles.at(c->profile);
-    o.limits = c->model->limits;
-    o.ou = c->model->ou;
-  } else {
-    o.params = ReadIdmParams(r, IdmParams{}, false);
-    o.ou.theta_s = r->PositiveDouble("ou_theta_s", o.ou.theta_s);
-    o.ou.sigma_mps2 = r->Double("ou_sigma_mps2", o.ou.sigma_mps2, 0.0);
+    ReadIdmModelKeys(r, std::make_shared<const HumanModel>(ReadHumanModel(c->model_path)), c.get());
+    return c;
   }
-  o.sample = r->Choice("mode", "mean", {"mean", "sample"}) == "sample";
-  o.limits.a_min_mps2 = r->Double("vehicle_a_min_mps2", o.limits.a_min_mps2, -100.0, -1e-9);
-  o.limits.a_max_mps2 = r->PositiveDouble("vehicle_a_max_mps2", o.limits.a_max_mps2);
+  o.params = ReadIdmParams(r, IdmParams{}, false);
+  o.ou.theta_s = r->PositiveDouble("ou_theta_s", o.ou.theta_s);
+  o.ou.sigma_mps2 = r->Double("ou_sigma_mps2", o.ou.sigma_mps2, 0.0);
+  ReadModeAndLimits(r, &o);
   return c;
 }
 
@@ -39,6 +34,21 @@ std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_
 }
 
 }  // namespace
+
+void ReadIdmModelKeys(ParamReader* r, std::shared_ptr<const HumanModel> model, IdmDriverConfig* c) {
+  c->model = std::move(model);
+  std::vector<std::string> choices = {"pooled", "sample"};
+  for (const auto& [name, p] : c->model->profiles) choices.push_back(name);
+  c->profile = r->Choice("profile", "pooled", choices);
+  if (c->profile == "sample" && c->model->profiles.empty()) {
+    r->Fail("profile", "the model file has no driver profiles to sample from; use pooled");
+  }
+  IdmDriverOptions& o = c->options;
+  o.params = c->profile == "pooled" || c->profile == "sample" ? c->model->pooled : c->model->profiles.at(c->profile);
+  o.limits = c->model->limits;
+  o.ou = c->model->ou;
+  ReadModeAndLimits(r, &o);
+}
 
 IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
   IdmDriverOptions o = c.options;

@@ -24,6 +24,10 @@ struct IdmDriverConfig final : DriverConfig {
   IdmDriverOptions options;  // params: inline or the chosen profile (not for `sample`)
 };
 
+// The keys a world gives with a model file (profile, mode, vehicle limits), read into
+// `config` with `model` (already loaded; shared with gap_learned's files).
+void ReadIdmModelKeys(ParamReader* r, std::shared_ptr<const HumanModel> model, IdmDriverConfig* config);
+
 // The options of one driver: `config`'s, with the profile drawn from `seed` when
 // profile is `sample`, and seed as the OU stream's seed.
 IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& config, std::uint64_t seed);

@@ -10,32 +10,18 @@
 namespace mixsim {
 namespace {
 
-DriverMaker SampleMaker(const IdmParams& p, const HumanModel& m) {
-  IdmDriverOptions o;
-  o.params = p;
-  o.limits = m.limits;
-  o.sample = true;
-  o.ou = m.ou;
-  return [o](std::uint64_t seed) {
-    IdmDriverOptions s = o;
-    s.seed = seed;
-    return std::unique_ptr<const DriverModel>(std::make_unique<const IdmDriver>(s));
-  };
-}
-
-IdmRunScores ScoreOne(const HumanModel& model, const IdmParams& params, const std::string& profile,
-                      const HitlRun& run, int run_index, const ClosedLoopOptions& o) {
+IdmRunScores ScoreOne(const HumanModel& model, const ProfileDriverMaker& make, const IdmParams& params,
+                      const std::string& profile, const HitlRun& run, int run_index, const ClosedLoopOptions& o) {
   IdmRunScores s;
   s.file = run.name;
   s.profile = profile;
   const ArxDriver arx(ArxCoefficients::Paper());
   s.arx = ScoreTrajectory(run, RolloutOnRun(arx, run, o), o);
-  IdmDriverOptions mean;
-  mean.params = params;
-  mean.limits = model.limits;
-  const IdmDriver driver(mean);
-  s.model = ScoreTrajectory(run, RolloutOnRun(driver, run, o), o);
-  if (model.ou.sigma_mps2 > 0.0) AddEnsembleCoverage(SampleMaker(params, model), run, run_index, o, &s.model);
+  s.model = ScoreTrajectory(run, RolloutOnRun(*make(params, false, 0), run, o), o);
+  if (model.ou.sigma_mps2 > 0.0) {
+    const DriverMaker sample = [&](std::uint64_t seed) { return make(params, true, seed); };
+    AddEnsembleCoverage(sample, run, run_index, o, &s.model);
+  }
   return s;
 }
 
@@ -86,39 +72,72 @@ const IdmParams& ProfileFor(const HumanModel& model, ProfileChoice choice, const
   return model.pooled;
 }
 
-IdmEvaluationSet EvaluateIdmModel(const HumanModel& model, const std::vector<HitlRun>& runs, ProfileChoice choice,
-                                  const ClosedLoopOptions& o) {
+ProfileDriverMaker IdmProfileDrivers(const HumanModel& model) {
+  return [limits = model.limits, ou = model.ou](const IdmParams& p, bool sample, std::uint64_t seed) {
+    IdmDriverOptions o;
+    o.params = p;
+    o.limits = limits;
+    o.sample = sample;
+    o.ou = ou;
+    o.seed = seed;
+    return std::unique_ptr<const DriverModel>(std::make_unique<const IdmDriver>(o));
+  };
+}
+
+IdmEvaluationSet EvaluateHumanModel(const HumanModel& model, const ProfileDriverMaker& make,
+                                    const std::vector<HitlRun>& runs, ProfileChoice choice,
+                                    const ClosedLoopOptions& o) {
   IdmEvaluationSet set;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::string name;
     const IdmParams& p = ProfileFor(model, choice, runs[i].name, &name);
-    AddRun(&set, ScoreOne(model, p, name, runs[i], static_cast<int>(i), o));
+    AddRun(&set, ScoreOne(model, make, p, name, runs[i], static_cast<int>(i), o));
   }
   return set;
 }
 
-IdmLeaveOneOut LeaveOneRunOutIdm(const std::vector<HitlRun>& runs, const IdmTrainOptions& train,
-                                 const ClosedLoopOptions& o) {
+IdmEvaluationSet EvaluateIdmModel(const HumanModel& model, const std::vector<HitlRun>& runs, ProfileChoice choice,
+                                  const ClosedLoopOptions& o) {
+  return EvaluateHumanModel(model, IdmProfileDrivers(model), runs, choice, o);
+}
+
+IdmLeaveOneOut LeaveOneRunOut(const std::vector<HitlRun>& runs, const HumanTrainer& train,
+                              const ClosedLoopOptions& o) {
   IdmLeaveOneOut loo;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::vector<HitlRun> rest;
     for (std::size_t j = 0; j < runs.size(); ++j) {
       if (j != i) rest.push_back(runs[j]);
     }
-    const HumanModel m = TrainIdmModel(rest, train);
+    const TrainedHuman t = train(rest);
+    const HumanModel& m = t.nominal;
     const int idx = static_cast<int>(i);
-    AddRun(&loo.pooled_profile, ScoreOne(m, m.pooled, "pooled", runs[i], idx, o));
+    AddRun(&loo.pooled_profile, ScoreOne(m, t.make, m.pooled, "pooled", runs[i], idx, o));
     std::string name;
     const IdmParams& p = ProfileFor(m, ProfileChoice::kAuto, runs[i].name, &name);
-    AddRun(&loo.driver_profile, ScoreOne(m, p, name, runs[i], idx, o));
+    AddRun(&loo.driver_profile, ScoreOne(m, t.make, p, name, runs[i], idx, o));
   }
   return loo;
 }
 
-std::string IdmEvaluationJson(const IdmEvaluationReport& r) {
+IdmLeaveOneOut LeaveOneRunOutIdm(const std::vector<HitlRun>& runs, const IdmTrainOptions& train,
+                                 const ClosedLoopOptions& o) {
+  return LeaveOneRunOut(
+      runs,
+      [&train](const std::vector<HitlRun>& rest) {
+        HumanModel m = TrainIdmModel(rest, train);
+        ProfileDriverMaker make = IdmProfileDrivers(m);
+        return TrainedHuman{std::move(m), std::move(make)};
+      },
+      o);
+}
+
+std::string IdmEvaluationJson(const IdmEvaluationReport& r) { return HumanEvaluationJson(r, "idm"); }
+
+std::string HumanEvaluationJson(const IdmEvaluationReport& r, std::string_view type) {
   nlohmann::json j = SetJson(r.set);
   j["model"] = r.model;
-  j["type"] = "idm";
+  j["type"] = std::string(type);
   j["profile"] = r.profile;
   if (r.has_leave_one_out) {
     j["leave_one_run_out"] = {{"pooled_profile", SetJson(r.leave_one_out.pooled_profile)},

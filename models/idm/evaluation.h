@@ -3,7 +3,11 @@
 // on the same protocol; optionally leave-one-run-out (retrain without each run).
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "models/closed_loop.h"
@@ -30,7 +34,18 @@ struct IdmEvaluationSet {
   ClosedLoopScores arx_pooled, model_pooled;
 };
 
-// Scores `model` on `runs`; with the OU calibrated (sigma > 0) the ensemble coverage too.
+// Makes a model's driver for one of its profiles: mean mode, or sample mode (the OU of
+// the model) seeded by `seed`. For the idm nominal model, or it plus a correction.
+using ProfileDriverMaker =
+    std::function<std::unique_ptr<const DriverModel>(const IdmParams& profile, bool sample, std::uint64_t seed)>;
+ProfileDriverMaker IdmProfileDrivers(const HumanModel& model);
+
+// Scores the drivers `make` gives for `model`'s profiles on `runs`; with the OU
+// calibrated (sigma > 0) the ensemble coverage too.
+IdmEvaluationSet EvaluateHumanModel(const HumanModel& model, const ProfileDriverMaker& make,
+                                    const std::vector<HitlRun>& runs, ProfileChoice choice,
+                                    const ClosedLoopOptions& options = {});
+// EvaluateHumanModel with the idm drivers.
 IdmEvaluationSet EvaluateIdmModel(const HumanModel& model, const std::vector<HitlRun>& runs,
                                   ProfileChoice choice, const ClosedLoopOptions& options = {});
 
@@ -40,6 +55,14 @@ IdmEvaluationSet EvaluateIdmModel(const HumanModel& model, const std::vector<Hit
 struct IdmLeaveOneOut {
   IdmEvaluationSet pooled_profile, driver_profile;
 };
+// A model trained on some runs: its profiles and OU, and how to make its drivers.
+struct TrainedHuman {
+  HumanModel nominal;
+  ProfileDriverMaker make;
+};
+using HumanTrainer = std::function<TrainedHuman(const std::vector<HitlRun>& training_runs)>;
+IdmLeaveOneOut LeaveOneRunOut(const std::vector<HitlRun>& runs, const HumanTrainer& train,
+                              const ClosedLoopOptions& options = {});
 IdmLeaveOneOut LeaveOneRunOutIdm(const std::vector<HitlRun>& runs, const IdmTrainOptions& train,
                                  const ClosedLoopOptions& options = {});
 
@@ -58,5 +81,7 @@ struct IdmEvaluationReport {
 // rollout_coverage_2sigma_speed}}, "leave_one_run_out": {"pooled_profile": {runs,
 // pooled}, "driver_profile": {runs, pooled}} when asked}. Coverage is null without OU.
 std::string IdmEvaluationJson(const IdmEvaluationReport& report);
+// The same JSON with "type": `type` (gap_learned models).
+std::string HumanEvaluationJson(const IdmEvaluationReport& report, std::string_view type);
 
 }  // namespace mixsim

@@ -73,7 +73,10 @@ void IdmDriver::Reset(const DriverInput& at_start, DriverState* s) const {
   s->rng.seed(options_.seed);
 }
 
-DesiredMotion IdmDriver::Step(const DriverInput& in, DriverState* s) const {
+DesiredMotion IdmDriver::Step(const DriverInput& in, DriverState* s) const { return StepCorrected(in, s, nullptr); }
+
+DesiredMotion IdmDriver::StepCorrected(const DriverInput& in, DriverState* s,
+                                       const AccelerationCorrection* correction) const {
   std::vector<double>& m = s->memory;
   const IdmParams& p = options_.params;
   const double t = m[kTime];
@@ -104,6 +107,7 @@ DesiredMotion IdmDriver::Step(const DriverInput& in, DriverState* s) const {
   }
 
   double a_cmd = IdmAcceleration(p, gap, in.v_mps, lead_v);
+  if (correction != nullptr) a_cmd += correction->MeanMps2(gap, in.v_mps, lead_v);
   if (options_.sample) {
     const double e = std::exp(-dt / options_.ou.theta_s);
     m[kOu] = m[kOu] * e + std::sqrt(1.0 - e * e) * StandardNormal(&s->rng);

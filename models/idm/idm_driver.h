@@ -50,6 +50,15 @@ struct OuParams {
 // The IDM acceleration (delta = 4) for gap s, own speed v and leader speed v_l.
 double IdmAcceleration(const IdmParams& p, double gap_m, double v_mps, double lead_v_mps);
 
+// An additive correction of the IDM command (driver type gap_learned, models/gap_learned/):
+// a_cmd = IdmAcceleration + MeanMps2(what the driver perceives: the delayed gap and leader
+// speed, and its own speed). Called once per Step, before the departure rule.
+class AccelerationCorrection {
+ public:
+  virtual ~AccelerationCorrection() = default;
+  virtual double MeanMps2(double gap_m, double v_mps, double lead_v_mps) const = 0;
+};
+
 struct IdmDriverOptions {
   IdmParams params;
   VehicleLimits limits;
@@ -69,6 +78,9 @@ class IdmDriver final : public DriverModel {
   explicit IdmDriver(const IdmDriverOptions& options);
   void Reset(const DriverInput& at_start, DriverState* state) const override;
   DesiredMotion Step(const DriverInput& in, DriverState* state) const override;
+  // Step with `correction` (may be null: Step itself) added to the IDM command.
+  DesiredMotion StepCorrected(const DriverInput& in, DriverState* state,
+                              const AccelerationCorrection* correction) const;
   const IdmDriverOptions& options() const { return options_; }
 
  private:

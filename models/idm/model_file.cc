@@ -43,14 +43,17 @@ std::string DriverOfRunName(std::string_view file_name) {
 }
 
 std::string HumanModelToYaml(const HumanModel& m) {
+  return "# mixsim human-driver model for driver type idm (models/idm/idm_driver.h, docs/hv_model.md):\n"
+         "# IDM (delta = 4) with a reaction delay on the car ahead, a departure reaction, an\n"
+         "# actuation lag and the vehicle limits; gaps are bumper to bumper. Written by\n"
+         "# mixsim train --type idm (models/idm/model_file.cc).\n"
+         "format: " + std::string(kHumanModelFormat) + "\nversion: " + std::to_string(kHumanModelVersion) + "\n" +
+         HumanModelSectionsYaml(m);
+}
+
+std::string HumanModelSectionsYaml(const HumanModel& m) {
   const HumanModelProvenance& p = m.provenance;
   std::ostringstream o;
-  o << "# mixsim human-driver model for driver type idm (models/idm/idm_driver.h, docs/hv_model.md):\n"
-       "# IDM (delta = 4) with a reaction delay on the car ahead, a departure reaction, an\n"
-       "# actuation lag and the vehicle limits; gaps are bumper to bumper. Written by\n"
-       "# mixsim train --type idm (models/idm/model_file.cc).\n";
-  o << "format: " << kHumanModelFormat << "\n";
-  o << "version: " << kHumanModelVersion << "\n";
   o << "vehicle: {a_min_mps2: " << FormatShortest(m.limits.a_min_mps2)
     << ", a_max_mps2: " << FormatShortest(m.limits.a_max_mps2) << "}\n";
   o << "pooled: " << IdmParamsFlow(m.pooled) << "\n";
@@ -79,6 +82,12 @@ std::string HumanModelToYaml(const HumanModel& m) {
 }
 
 HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) {
+  return HumanModelFromYaml(yaml, source, HumanModelFileKind{kHumanModelFormat, kHumanModelVersion, {}}, nullptr);
+}
+
+HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, const HumanModelFileKind& kind,
+                              const ExtraSectionsReader& read_extra) {
+  const std::string format_name(kind.format);
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
@@ -86,28 +95,26 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) 
     throw ConfigError(SourceMark{source, e.mark.line + 1, e.mark.column + 1}, "", e.msg);
   }
   if (!root.IsMap()) {
-    throw ConfigError(SourceMark{source, 1, 1}, "",
-                      "expected a " + std::string(kHumanModelFormat) + " file (a map)");
+    throw ConfigError(SourceMark{source, 1, 1}, "", "expected a " + format_name + " file (a map)");
   }
   const YamlSource src{source, "", {}};
   const Params top = MapToParams(root, "", src);
   ParamReader r(top);
   // Format and version first: a newer file is reported as such, not as unknown keys.
-  r.Require("format", "'" + std::string(kHumanModelFormat) + "'");
+  r.Require("format", "'" + format_name + "'");
   const std::string format = r.String("format", "");
-  if (format != kHumanModelFormat) {
-    r.Fail("format", "expected '" + std::string(kHumanModelFormat) + "', got '" + format + "'");
-  }
-  r.Require("version", std::to_string(kHumanModelVersion));
+  if (format != format_name) r.Fail("format", "expected '" + format_name + "', got '" + format + "'");
+  r.Require("version", std::to_string(kind.version));
   const std::int64_t version = r.Int("version", 0, 0);
-  if (version != kHumanModelVersion) {
-    r.Fail("version", "expected " + std::to_string(kHumanModelVersion) + ", got " + std::to_string(version) +
-                          " (this build reads " + std::string(kHumanModelFormat) + " version " +
-                          std::to_string(kHumanModelVersion) + ")");
+  if (version != kind.version) {
+    r.Fail("version", "expected " + std::to_string(kind.version) + ", got " + std::to_string(version) +
+                          " (this build reads " + format_name + " version " + std::to_string(kind.version) + ")");
   }
   HumanModel m;
-  for (const char* key : {"vehicle", "pooled", "profiles", "stochastic", "provenance"}) {
-    r.Require(key, std::string("the '") + key + "' map");
+  std::vector<std::string> sections = {"vehicle", "pooled", "profiles", "stochastic", "provenance"};
+  sections.insert(sections.end(), kind.extra_sections.begin(), kind.extra_sections.end());
+  for (const std::string& key : sections) {
+    r.Require(key, "the '" + key + "' map");
     r.Use(key);
   }
   r.Finish();
@@ -185,6 +192,7 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) 
     }
     pr.Finish();
   }
+  if (read_extra) read_extra(root, src);
   return m;
 }
 

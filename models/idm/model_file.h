@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,7 +16,13 @@
 
 #include "models/idm/idm_driver.h"
 
+namespace YAML {
+class Node;
+}
+
 namespace mixsim {
+
+struct YamlSource;
 
 inline constexpr std::string_view kHumanModelFormat = "mixsim-human-model";
 inline constexpr int kHumanModelVersion = 1;
@@ -53,6 +60,20 @@ std::string HumanModelToYaml(const HumanModel& model);
 // values out of range throw ConfigError "source:line:col: key.path: ...".
 HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source);
 HumanModel ReadHumanModel(const std::string& path);
+
+// For model files that hold a HumanModel and more (driver type gap_learned): the
+// sections above (vehicle, pooled, profiles, stochastic, provenance) as YAML text, and
+// a strict reader of a file of `kind` whose `read_extra` reads the extra top-level
+// maps (models/ only: it sees yaml-cpp's nodes).
+std::string HumanModelSectionsYaml(const HumanModel& model);
+struct HumanModelFileKind {
+  std::string_view format;
+  int version = 1;
+  std::vector<std::string> extra_sections;  // required top-level maps beyond the idm ones
+};
+using ExtraSectionsReader = std::function<void(const YAML::Node& root, const YamlSource& src)>;
+HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, const HumanModelFileKind& kind,
+                              const ExtraSectionsReader& read_extra);
 
 // The `format:` of a YAML model file (either kind), or nullopt when it has none.
 // Throws ConfigError when the file cannot be read or is not YAML.

@@ -143,7 +143,10 @@ std::string Line(const std::string& what, const IdmParams& p, double loss) {
 }  // namespace
 
 double IdmClosedLoopLoss(const IdmParams& params, const std::vector<HitlRun>& runs, const IdmTrainOptions& o) {
-  const IdmDriver driver(MeanOptions(params, o.limits));
+  return ClosedLoopLoss(IdmDriver(MeanOptions(params, o.limits)), runs, o);
+}
+
+double ClosedLoopLoss(const DriverModel& driver, const std::vector<HitlRun>& runs, const IdmTrainOptions& o) {
   double sv = 0.0, sg = 0.0, pen = 0.0;
   long n = 0;
   for (const HitlRun& run : runs) {

@@ -50,6 +50,9 @@ struct IdmTrainReport {
   int evaluations = 0;
 };
 
+// The closed-loop loss of `driver` (mean mode) on `runs` (the header's L).
+double ClosedLoopLoss(const DriverModel& driver, const std::vector<HitlRun>& runs, const IdmTrainOptions& options);
+
 // The closed-loop loss of `params` on `runs` (the header's L).
 double IdmClosedLoopLoss(const IdmParams& params, const std::vector<HitlRun>& runs,
                          const IdmTrainOptions& options);

@@ -51,8 +51,8 @@ TEST(DriverFactory, ReadsArxGpWithItsModelFile) {
 }
 
 TEST(DriverFactory, ErrorsSayWhereAndWhat) {
-  EXPECT_EQ(ErrorOf("{c: [1, 2, 3, 4]}"), "w.yaml:1:1: hv.driver.type: missing key; expected the driver type (arx, arx_gp or idm)");
-  EXPECT_EQ(ErrorOf("{type: gipps}"), "w.yaml:1:8: hv.driver.type: expected arx, arx_gp or idm, got 'gipps'");
+  EXPECT_EQ(ErrorOf("{c: [1, 2, 3, 4]}"), "w.yaml:1:1: hv.driver.type: missing key; expected the driver type (arx, arx_gp, idm or gap_learned)");
+  EXPECT_EQ(ErrorOf("{type: gipps}"), "w.yaml:1:8: hv.driver.type: expected arx, arx_gp, idm or gap_learned, got 'gipps'");
   EXPECT_EQ(ErrorOf("{type: arx, gp: fitc}"),
             "w.yaml:1:13: hv.driver.gp: unknown key; expected one of type, c, b, got 'gp'");
   EXPECT_EQ(ErrorOf("{type: arx, c: [1, 2]}"),

@@ -1,0 +1,43 @@
+// The model file of driver type gap_learned (format mixsim-gap-learned-model, version 1):
+// the idm human model's sections (models/idm/model_file.h: vehicle, pooled, profiles,
+// stochastic, provenance) and a `correction` map: the RBF basis, the posterior weights
+// and covariance, the label noise and how it was trained. Written by
+// `mixsim train --type gap_learned`; numbers are shortest round-trip text, so a reread
+// model drives bit for bit as the written one.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "models/gap_learned/correction.h"
+#include "models/idm/model_file.h"
+
+namespace mixsim {
+
+inline constexpr std::string_view kGapLearnedModelFormat = "mixsim-gap-learned-model";
+inline constexpr int kGapLearnedModelVersion = 1;
+
+// How the correction was fitted (models/gap_learned/training.h).
+struct CorrectionProvenance {
+  int iterations = 0;             // rollout-and-refit rounds
+  double speed_gain_per_s = 0.0;  // k_v of the label
+  double gap_gain_per_s2 = 0.0;   // k_p of the label
+  double ridge = 0.0;             // the one selected
+  std::vector<double> ridge_grid;
+  std::vector<double> inner_loo_loss;  // per ridge of the grid (empty: no selection)
+  double inner_loo_loss_zero = 0.0;    // the same folds without a correction
+};
+
+struct GapLearnedModel {
+  HumanModel nominal;
+  Correction correction;
+  CorrectionProvenance training;
+};
+
+std::string GapLearnedModelToYaml(const GapLearnedModel& model);
+// Strict as HumanModelFromYaml: errors are ConfigError "source:line:col: key.path: ...".
+GapLearnedModel GapLearnedModelFromYaml(std::string_view yaml, const std::string& source);
+GapLearnedModel ReadGapLearnedModel(const std::string& path);
+
+}  // namespace mixsim

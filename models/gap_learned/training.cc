@@ -1,0 +1,141 @@
+#include "models/gap_learned/training.h"
+
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "common/format.h"
+#include "models/gap_learned/gap_learned_driver.h"
+#include "models/idm/evaluation.h"
+
+namespace mixsim {
+namespace {
+
+// The nominal driver with `correction`, recording the features it sees at each step.
+class RecordingDriver final : public DriverModel, public AccelerationCorrection {
+ public:
+  RecordingDriver(const IdmDriverOptions& nominal, const Correction& correction)
+      : nominal_(nominal), correction_(correction) {}
+  void Reset(const DriverInput& at_start, DriverState* state) const override {
+    seen_.clear();
+    nominal_.Reset(at_start, state);
+  }
+  DesiredMotion Step(const DriverInput& in, DriverState* state) const override {
+    return nominal_.StepCorrected(in, state, this);
+  }
+  double MeanMps2(double gap_m, double v_mps, double lead_v_mps) const override {
+    seen_.push_back(CorrectionFeatures{gap_m, v_mps - lead_v_mps, v_mps});
+    return correction_.Mean(seen_.back());
+  }
+  const std::vector<CorrectionFeatures>& seen() const { return seen_; }
+
+ private:
+  IdmDriver nominal_;
+  const Correction& correction_;
+  mutable std::vector<CorrectionFeatures> seen_;  // one per Step since Reset
+};
+
+IdmDriverOptions MeanOptions(const IdmParams& p, const VehicleLimits& limits) {
+  IdmDriverOptions o;
+  o.params = p;
+  o.limits = limits;
+  return o;
+}
+
+}  // namespace
+
+Correction FitCorrectionOnRollouts(const std::vector<IdmDriverOptions>& nominal, const std::vector<HitlRun>& runs,
+                                   const GapLearnedTrainOptions& o, double ridge) {
+  if (nominal.size() != runs.size()) throw std::invalid_argument("FitCorrectionOnRollouts: one nominal per run");
+  Correction c;
+  std::vector<CorrectionFeatures> x;
+  std::vector<double> y;
+  for (int it = 0; it < o.iterations; ++it) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const HitlRun& run = runs[i];
+      const RecordingDriver driver(nominal[i], c);
+      const ClosedLoopTrajectory tr = RolloutOnRun(driver, run, o.idm.protocol);
+      const std::vector<CorrectionFeatures>& seen = driver.seen();
+      for (std::size_t k = 0; k + 1 < run.rows.size(); ++k) {
+        if (!(tr.v_mps[k] > 0.0)) continue;  // standing: the departure rule, not the correction
+        const HitlRow& r = run.rows[k];
+        const double dt = run.rows[k + 1].t_s - r.t_s;
+        const double a_log = (run.rows[k + 1].hv_v_mps - r.hv_v_mps) / dt;
+        const double g_sim = r.av2_p_m - tr.p_m[k], g_log = r.av2_p_m - r.hv_p_m;
+        const double target =
+            a_log + o.speed_gain_per_s * (r.hv_v_mps - tr.v_mps[k]) + o.gap_gain_per_s2 * (g_sim - g_log);
+        x.push_back(seen[k]);
+        y.push_back(c.Mean(seen[k]) + target - tr.a_mps2[k]);
+      }
+    }
+    c = FitCorrection(o.basis, x, y, ridge);
+  }
+  return c;
+}
+
+GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const GapLearnedTrainOptions& o,
+                                     GapLearnedTrainReport* report) {
+  if (o.ridges.empty()) throw std::invalid_argument("TrainGapLearnedModel: no ridge to choose from");
+  GapLearnedTrainReport local;
+  GapLearnedTrainReport& rep = report ? *report : local;
+  GapLearnedModel m;
+  IdmTrainReport idm_report;
+  m.nominal = TrainIdmModel(runs, o.idm, &idm_report);
+  rep.log = idm_report.log;
+  rep.evaluations = idm_report.evaluations;
+  std::vector<IdmDriverOptions> nominal;  // per run
+  for (const HitlRun& r : runs) {
+    const IdmParams& p = ProfileFor(m.nominal, o.driver_profiles ? ProfileChoice::kAuto : ProfileChoice::kPooled, r.name);
+    nominal.push_back(MeanOptions(p, m.nominal.limits));
+  }
+
+  CorrectionProvenance& t = m.training;
+  t.iterations = o.iterations;
+  t.speed_gain_per_s = o.speed_gain_per_s;
+  t.gap_gain_per_s2 = o.gap_gain_per_s2;
+  t.ridge_grid = o.ridges;
+  t.ridge = o.ridges.front();
+  if (runs.size() >= 2 && o.ridges.size() >= 2) {
+    // Inner leave-one-run-out: each training run scored by a correction fitted on the others.
+    double n_total = 0.0;
+    t.inner_loo_loss.assign(o.ridges.size(), 0.0);
+    for (std::size_t j = 0; j < runs.size(); ++j) {
+      std::vector<HitlRun> rest;
+      std::vector<IdmDriverOptions> rest_nominal;
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (i == j) continue;
+        rest.push_back(runs[i]);
+        rest_nominal.push_back(nominal[i]);
+      }
+      const double n = static_cast<double>(runs[j].rows.size());
+      n_total += n;
+      t.inner_loo_loss_zero += n * ClosedLoopLoss(IdmDriver(nominal[j]), {runs[j]}, o.idm);
+      for (std::size_t r = 0; r < o.ridges.size(); ++r) {
+        const GapLearnedDriver d(nominal[j], FitCorrectionOnRollouts(rest_nominal, rest, o, o.ridges[r]));
+        t.inner_loo_loss[r] += n * ClosedLoopLoss(d, {runs[j]}, o.idm);
+      }
+    }
+    t.inner_loo_loss_zero /= n_total;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < o.ridges.size(); ++r) {
+      t.inner_loo_loss[r] /= n_total;
+      rep.log.push_back("correction ridge " + FormatShortest(o.ridges[r]) + ": inner leave-one-run-out loss " +
+                        FormatShortest(t.inner_loo_loss[r]));
+      if (t.inner_loo_loss[r] < best) {
+        best = t.inner_loo_loss[r];
+        t.ridge = o.ridges[r];
+      }
+    }
+    rep.log.push_back("no correction: inner leave-one-run-out loss " + FormatShortest(t.inner_loo_loss_zero));
+  }
+  m.correction = FitCorrectionOnRollouts(nominal, runs, o, t.ridge);
+  char buf[200];
+  const IdmDriverOptions pooled = MeanOptions(m.nominal.pooled, m.nominal.limits);
+  std::snprintf(buf, sizeof buf, "correction: ridge %g, %d rounds; pooled-profile training loss %.5f (nominal %.5f)",
+                t.ridge, o.iterations, ClosedLoopLoss(GapLearnedDriver(pooled, m.correction), runs, o.idm),
+                idm_report.pooled_loss);
+  rep.log.push_back(buf);
+  return m;
+}
+
+}  // namespace mixsim
