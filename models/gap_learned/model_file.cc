@@ -42,19 +42,21 @@ CorrectionBasis ReadBasis(const Params& params) {
 CorrectionProvenance ReadTraining(const Params& params) {
   ParamReader r(params);
   CorrectionProvenance t;
-  for (const char* key : {"iterations", "speed_gain_per_s", "gap_gain_per_s2", "ridge", "ridge_grid",
-                          "inner_loo_loss", "inner_loo_loss_zero"}) {
+  for (const char* key : {"iterations", "speed_gain_per_s", "gap_gain_per_s2", "ridge", "speed_gain_grid",
+                          "gap_gain_grid", "ridge_grid", "inner_loo_loss", "inner_loo_loss_zero"}) {
     r.Require(key, "the correction training's " + std::string(key));
   }
   t.iterations = static_cast<int>(r.Int("iterations", 0, 0));
   t.speed_gain_per_s = r.Double("speed_gain_per_s", 0.0, 0.0);
   t.gap_gain_per_s2 = r.Double("gap_gain_per_s2", 0.0, 0.0);
   t.ridge = r.PositiveDouble("ridge", 1.0);
+  t.speed_gain_grid = r.Doubles("speed_gain_grid", {});
+  t.gap_gain_grid = r.Doubles("gap_gain_grid", {});
   t.ridge_grid = r.Doubles("ridge_grid", {});
   t.inner_loo_loss = r.Doubles("inner_loo_loss", {});
-  if (!t.inner_loo_loss.empty() && t.inner_loo_loss.size() != t.ridge_grid.size()) {
-    r.Fail("inner_loo_loss", "expected " + std::to_string(t.ridge_grid.size()) +
-                                 " values (one per ridge_grid entry) or none, got " +
+  const std::size_t points = t.speed_gain_grid.size() * t.gap_gain_grid.size() * t.ridge_grid.size();
+  if (!t.inner_loo_loss.empty() && t.inner_loo_loss.size() != points) {
+    r.Fail("inner_loo_loss", "expected " + std::to_string(points) + " values (one per grid point) or none, got " +
                                  std::to_string(t.inner_loo_loss.size()));
   }
   t.inner_loo_loss_zero = r.Double("inner_loo_loss_zero", 0.0, 0.0);
@@ -87,6 +89,7 @@ std::string GapLearnedModelToYaml(const GapLearnedModel& m) {
   o << "  noise_var_mps4: " << FormatShortest(c.noise_var_mps4()) << "\n";
   o << "  training: {iterations: " << t.iterations << ", speed_gain_per_s: " << FormatShortest(t.speed_gain_per_s)
     << ", gap_gain_per_s2: " << FormatShortest(t.gap_gain_per_s2) << ", ridge: " << FormatShortest(t.ridge)
+    << ", speed_gain_grid: " << List(t.speed_gain_grid) << ", gap_gain_grid: " << List(t.gap_gain_grid)
     << ", ridge_grid: " << List(t.ridge_grid) << ", inner_loo_loss: " << List(t.inner_loo_loss)
     << ", inner_loo_loss_zero: " << FormatShortest(t.inner_loo_loss_zero) << "}\n";
   return o.str();

@@ -21,12 +21,13 @@ inline constexpr int kGapLearnedModelVersion = 1;
 // How the correction was fitted (models/gap_learned/training.h).
 struct CorrectionProvenance {
   int iterations = 0;             // rollout-and-refit rounds
-  double speed_gain_per_s = 0.0;  // k_v of the label
-  double gap_gain_per_s2 = 0.0;   // k_p of the label
-  double ridge = 0.0;             // the one selected
-  std::vector<double> ridge_grid;
-  std::vector<double> inner_loo_loss;  // per ridge of the grid (empty: no selection)
-  double inner_loo_loss_zero = 0.0;    // the same folds without a correction
+  double speed_gain_per_s = 0.0;  // the selected k_v of the label
+  double gap_gain_per_s2 = 0.0;   // the selected k_p of the label
+  double ridge = 0.0;             // the selected ridge
+  std::vector<double> speed_gain_grid, gap_gain_grid, ridge_grid;
+  // Per grid point, row-major over (k_v, k_p, ridge); empty: no selection.
+  std::vector<double> inner_loo_loss;
+  double inner_loo_loss_zero = 0.0;  // the same folds without a correction
 };
 
 struct GapLearnedModel {

@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "common/format.h"
 #include "models/gap_learned/gap_learned_driver.h"
 #include "models/idm/evaluation.h"
 
@@ -42,12 +41,25 @@ IdmDriverOptions MeanOptions(const IdmParams& p, const VehicleLimits& limits) {
   return o;
 }
 
+// The closed-loop loss over `runs`, run i driven by nominal[i] plus `c`.
+double LossOnRuns(const std::vector<IdmDriverOptions>& nominal, const Correction& c, const std::vector<HitlRun>& runs,
+                  const IdmTrainOptions& o) {
+  double sum = 0.0, n = 0.0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const double rows = static_cast<double>(runs[i].rows.size());
+    sum += rows * ClosedLoopLoss(GapLearnedDriver(nominal[i], c), {runs[i]}, o);
+    n += rows;
+  }
+  return sum / n;
+}
+
 }  // namespace
 
 Correction FitCorrectionOnRollouts(const std::vector<IdmDriverOptions>& nominal, const std::vector<HitlRun>& runs,
-                                   const GapLearnedTrainOptions& o, double ridge) {
+                                   const GapLearnedTrainOptions& o, const CorrectionFitSettings& f) {
   if (nominal.size() != runs.size()) throw std::invalid_argument("FitCorrectionOnRollouts: one nominal per run");
-  Correction c;
+  Correction c, best;  // the zero correction first
+  double best_loss = LossOnRuns(nominal, c, runs, o.idm);
   std::vector<CorrectionFeatures> x;
   std::vector<double> y;
   for (int it = 0; it < o.iterations; ++it) {
@@ -63,19 +75,26 @@ Correction FitCorrectionOnRollouts(const std::vector<IdmDriverOptions>& nominal,
         const double a_log = (run.rows[k + 1].hv_v_mps - r.hv_v_mps) / dt;
         const double g_sim = r.av2_p_m - tr.p_m[k], g_log = r.av2_p_m - r.hv_p_m;
         const double target =
-            a_log + o.speed_gain_per_s * (r.hv_v_mps - tr.v_mps[k]) + o.gap_gain_per_s2 * (g_sim - g_log);
+            a_log + f.speed_gain_per_s * (r.hv_v_mps - tr.v_mps[k]) + f.gap_gain_per_s2 * (g_sim - g_log);
         x.push_back(seen[k]);
         y.push_back(c.Mean(seen[k]) + target - tr.a_mps2[k]);
       }
     }
-    c = FitCorrection(o.basis, x, y, ridge);
+    c = FitCorrection(o.basis, x, y, f.ridge);
+    const double l = LossOnRuns(nominal, c, runs, o.idm);
+    if (l < best_loss) {
+      best_loss = l;
+      best = c;
+    }
   }
-  return c;
+  return best;
 }
 
 GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const GapLearnedTrainOptions& o,
                                      GapLearnedTrainReport* report) {
-  if (o.ridges.empty()) throw std::invalid_argument("TrainGapLearnedModel: no ridge to choose from");
+  if (o.ridges.empty() || o.speed_gains_per_s.empty() || o.gap_gains_per_s2.empty()) {
+    throw std::invalid_argument("TrainGapLearnedModel: an empty selection grid");
+  }
   GapLearnedTrainReport local;
   GapLearnedTrainReport& rep = report ? *report : local;
   GapLearnedModel m;
@@ -91,14 +110,20 @@ GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const Gap
 
   CorrectionProvenance& t = m.training;
   t.iterations = o.iterations;
-  t.speed_gain_per_s = o.speed_gain_per_s;
-  t.gap_gain_per_s2 = o.gap_gain_per_s2;
+  t.speed_gain_grid = o.speed_gains_per_s;
+  t.gap_gain_grid = o.gap_gains_per_s2;
   t.ridge_grid = o.ridges;
-  t.ridge = o.ridges.front();
-  if (runs.size() >= 2 && o.ridges.size() >= 2) {
+  std::vector<CorrectionFitSettings> grid;  // row-major over (k_v, k_p, lambda)
+  for (const double kv : o.speed_gains_per_s) {
+    for (const double kp : o.gap_gains_per_s2) {
+      for (const double ridge : o.ridges) grid.push_back(CorrectionFitSettings{kv, kp, ridge});
+    }
+  }
+  CorrectionFitSettings chosen = grid.front();
+  if (runs.size() >= 2 && grid.size() >= 2) {
     // Inner leave-one-run-out: each training run scored by a correction fitted on the others.
     double n_total = 0.0;
-    t.inner_loo_loss.assign(o.ridges.size(), 0.0);
+    t.inner_loo_loss.assign(grid.size(), 0.0);
     for (std::size_t j = 0; j < runs.size(); ++j) {
       std::vector<HitlRun> rest;
       std::vector<IdmDriverOptions> rest_nominal;
@@ -110,25 +135,31 @@ GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const Gap
       const double n = static_cast<double>(runs[j].rows.size());
       n_total += n;
       t.inner_loo_loss_zero += n * ClosedLoopLoss(IdmDriver(nominal[j]), {runs[j]}, o.idm);
-      for (std::size_t r = 0; r < o.ridges.size(); ++r) {
-        const GapLearnedDriver d(nominal[j], FitCorrectionOnRollouts(rest_nominal, rest, o, o.ridges[r]));
-        t.inner_loo_loss[r] += n * ClosedLoopLoss(d, {runs[j]}, o.idm);
+      for (std::size_t g = 0; g < grid.size(); ++g) {
+        const GapLearnedDriver d(nominal[j], FitCorrectionOnRollouts(rest_nominal, rest, o, grid[g]));
+        t.inner_loo_loss[g] += n * ClosedLoopLoss(d, {runs[j]}, o.idm);
       }
     }
     t.inner_loo_loss_zero /= n_total;
     double best = std::numeric_limits<double>::infinity();
-    for (std::size_t r = 0; r < o.ridges.size(); ++r) {
-      t.inner_loo_loss[r] /= n_total;
-      rep.log.push_back("correction ridge " + FormatShortest(o.ridges[r]) + ": inner leave-one-run-out loss " +
-                        FormatShortest(t.inner_loo_loss[r]));
-      if (t.inner_loo_loss[r] < best) {
-        best = t.inner_loo_loss[r];
-        t.ridge = o.ridges[r];
+    for (std::size_t g = 0; g < grid.size(); ++g) {
+      t.inner_loo_loss[g] /= n_total;
+      if (t.inner_loo_loss[g] < best) {
+        best = t.inner_loo_loss[g];
+        chosen = grid[g];
       }
     }
-    rep.log.push_back("no correction: inner leave-one-run-out loss " + FormatShortest(t.inner_loo_loss_zero));
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "correction: inner leave-one-run-out loss %.5f at k_v %g /s, k_p %g /s^2, ridge %g (no correction "
+                  "%.5f)",
+                  best, chosen.speed_gain_per_s, chosen.gap_gain_per_s2, chosen.ridge, t.inner_loo_loss_zero);
+    rep.log.push_back(buf);
   }
-  m.correction = FitCorrectionOnRollouts(nominal, runs, o, t.ridge);
+  t.speed_gain_per_s = chosen.speed_gain_per_s;
+  t.gap_gain_per_s2 = chosen.gap_gain_per_s2;
+  t.ridge = chosen.ridge;
+  m.correction = FitCorrectionOnRollouts(nominal, runs, o, chosen);
   char buf[200];
   const IdmDriverOptions pooled = MeanOptions(m.nominal.pooled, m.nominal.limits);
   std::snprintf(buf, sizeof buf, "correction: ridge %g, %d rounds; pooled-profile training loss %.5f (nominal %.5f)",

@@ -8,11 +8,14 @@
 //        y_k = c(x_k) + a_log,k + k_v (v_log,k - v_k) + k_p (g_k - g_log,k) - a_k,
 //      a_log,k = (v_log,k+1 - v_log,k) / dt_k, a_k the simulated acceleration;
 //   3. add (x_k, y_k) to the data of all rounds and refit the Bayesian linear correction
-//      (FitCorrection, ridge lambda); repeat `iterations` times.
-// lambda is chosen from `ridges` by an inner leave-one-run-out on the training runs (the
-// closed-loop loss L of models/idm/training.h on each inner held-out run, the nominal
-// model fitted once on all training runs); a grid that reaches large ridges lets the
-// selection shrink the correction to about zero when it does not help. Deterministic.
+//      (FitCorrection, ridge lambda); repeat `iterations` times. The result is the round
+//      (or the zero correction) with the lowest closed-loop loss on `runs`: a refit on
+//      aggregated labels can make the rollout worse.
+// (k_v, k_p, lambda) are chosen from their grids by an inner leave-one-run-out on the
+// training runs (the closed-loop loss L of models/idm/training.h on each inner held-out
+// run, the nominal model fitted once on all training runs); a ridge grid that reaches
+// large values lets the selection shrink the correction to about zero when it does not
+// help. Deterministic.
 #pragma once
 
 #include <string>
@@ -27,8 +30,8 @@ struct GapLearnedTrainOptions {
   IdmTrainOptions idm;  // the nominal model, the loss and the protocol
   CorrectionBasis basis;
   int iterations = 4;
-  double speed_gain_per_s = 0.5;
-  double gap_gain_per_s2 = 0.05;
+  std::vector<double> speed_gains_per_s = {0.5, 2.0};  // k_v
+  std::vector<double> gap_gains_per_s2 = {0.05, 0.2};  // k_p
   std::vector<double> ridges = {1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6};
   // Roll each training run out with its driver's profile (else the pooled one).
   bool driver_profiles = false;
@@ -39,10 +42,17 @@ struct GapLearnedTrainReport {
   int evaluations = 0;  // closed-loop rollouts of the nominal fit's training set
 };
 
-// The correction fitted on `runs` with `ridge` (steps 1-3), run i rolled out around
+// One point of the selection grid.
+struct CorrectionFitSettings {
+  double speed_gain_per_s = 0.5;
+  double gap_gain_per_s2 = 0.05;
+  double ridge = 1.0;
+};
+
+// The correction fitted on `runs` with `settings` (steps 1-3), run i rolled out around
 // nominal[i] (mean mode).
 Correction FitCorrectionOnRollouts(const std::vector<IdmDriverOptions>& nominal, const std::vector<HitlRun>& runs,
-                                   const GapLearnedTrainOptions& options, double ridge);
+                                   const GapLearnedTrainOptions& options, const CorrectionFitSettings& settings);
 
 GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const GapLearnedTrainOptions& options = {},
                                      GapLearnedTrainReport* report = nullptr);

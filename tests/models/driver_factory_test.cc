@@ -18,7 +18,7 @@ std::string ErrorOf(const std::string& yaml) { return test_support::DriverYamlEr
 TEST(DriverFactory, TheTableNamesEveryType) {
   std::vector<std::string> names;
   for (const DriverType& t : DriverTypes()) names.emplace_back(t.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"arx", "arx_gp", "idm"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"arx", "arx_gp", "idm", "gap_learned"}));
 }
 
 TEST(DriverFactory, ReadsArxWithDefaultsAndOwnCoefficients) {
