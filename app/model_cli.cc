@@ -24,6 +24,14 @@ class TrainCli final : public CliCommand {
     seed_ = cmd->add_option("--seed", a_.seed, "Seed for restarts and k-means (arx_gp, default 1) or the "
                             "optimiser (idm and gap_learned, default 42)");
     cmd->add_flag("--keep-collisions", a_.keep_collisions, "Do not cut runs at a detected rear-end collision");
+    cmd->add_option("--speed-gains", a_.speed_gains_per_s,
+                    "gap_learned: the label's speed gains k_v [1/s] to select from (default 0.5 2)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--gap-gains", a_.gap_gains_per_s2,
+                    "gap_learned: the label's gap gains k_p [1/s^2] to select from (default 0.05 0.2)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--ridges", a_.ridges, "gap_learned: the correction's ridges to select from (default 1 ... 1e6)")
+        ->check(CLI::PositiveNumber);
     return cmd;
   }
   int Run() override {

@@ -107,16 +107,22 @@ int TrainIdm(const TrainArgs& a, const std::vector<HitlRun>& runs) {
   return 0;
 }
 
-GapLearnedTrainOptions GapLearnedOptions(std::uint64_t seed) {
+// The seed and, when given, the selection grids (a model file's provenance or train's options).
+GapLearnedTrainOptions GapLearnedOptions(std::uint64_t seed, const std::vector<double>& speed_gains,
+                                         const std::vector<double>& gap_gains, const std::vector<double>& ridges) {
   GapLearnedTrainOptions o;
   o.idm = IdmOptions(seed);
+  if (!speed_gains.empty()) o.speed_gains_per_s = speed_gains;
+  if (!gap_gains.empty()) o.gap_gains_per_s2 = gap_gains;
+  if (!ridges.empty()) o.ridges = ridges;
   return o;
 }
 
 int TrainGapLearned(const TrainArgs& a, const std::vector<HitlRun>& runs) {
   GapLearnedTrainReport report;
   const auto t0 = std::chrono::steady_clock::now();
-  const GapLearnedModel model = TrainGapLearnedModel(runs, GapLearnedOptions(a.seed_given ? a.seed : 42), &report);
+  const GapLearnedModel model = TrainGapLearnedModel(
+      runs, GapLearnedOptions(a.seed_given ? a.seed : 42, a.speed_gains_per_s, a.gap_gains_per_s2, a.ridges), &report);
   for (const std::string& line : report.log) std::cout << line << "\n";
   WriteAtomically(a.out, GapLearnedModelToYaml(model), "model file");
   std::printf("trained on %zu runs in %.1f s; wrote %s\n", runs.size(),
@@ -165,9 +171,12 @@ HumanModelUnderTest IdmUnderTest(const std::string& path) {
 
 HumanModelUnderTest GapLearnedUnderTest(const std::string& path) {
   const GapLearnedModel model = ReadGapLearnedModel(path);
-  const std::uint64_t seed = model.nominal.provenance.seed;
-  return {"gap_learned", model.nominal, GapLearnedProfileDrivers(model), [seed](const std::vector<HitlRun>& runs) {
-            return LeaveOneRunOutGapLearned(runs, GapLearnedOptions(seed));
+  const CorrectionProvenance& t = model.training;
+  GapLearnedTrainOptions retrain =
+      GapLearnedOptions(model.nominal.provenance.seed, t.speed_gain_grid, t.gap_gain_grid, t.ridge_grid);
+  retrain.iterations = t.iterations;
+  return {"gap_learned", model.nominal, GapLearnedProfileDrivers(model), [retrain](const std::vector<HitlRun>& runs) {
+            return LeaveOneRunOutGapLearned(runs, retrain);
           }};
 }
 

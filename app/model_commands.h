@@ -17,6 +17,8 @@ struct TrainArgs {
   std::uint64_t seed = 1;
   bool seed_given = false;  // idm's and gap_learned's default seed is 42 (docs/hv_model.md)
   bool keep_collisions = false;
+  // gap_learned: the correction's selection grids (empty: the defaults of GapLearnedTrainOptions).
+  std::vector<double> speed_gains_per_s, gap_gains_per_s2, ridges;
 };
 int TrainCommand(const TrainArgs& a);
 

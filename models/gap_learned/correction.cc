@@ -38,6 +38,11 @@ Correction::Correction(CorrectionBasis basis, std::vector<double> weights, std::
   }
 }
 
+Correction Correction::Zero(const CorrectionBasis& basis) {
+  const auto d = static_cast<std::size_t>(basis.FeatureCount());
+  return Correction(basis, std::vector<double>(d, 0.0), std::vector<double>(d * d, 0.0), 0.0);
+}
+
 void Correction::Features(const CorrectionFeatures& x, double* phi) const {
   const CorrectionBasis& b = basis_;
   std::array<double, kMaxCorrectionFeatures> gs{}, rs{}, vs{};
@@ -86,8 +91,7 @@ Correction FitCorrection(const CorrectionBasis& basis, const std::vector<Correct
   if (x.size() != y.size()) throw std::invalid_argument("FitCorrection: features and labels differ in number");
   if (!(ridge > 0)) throw std::invalid_argument("FitCorrection: the ridge must be positive");
   const int d = basis.FeatureCount();
-  const Correction shape(basis, std::vector<double>(static_cast<std::size_t>(d), 0.0),
-                         std::vector<double>(static_cast<std::size_t>(d * d), 0.0), 0.0);
+  const Correction shape = Correction::Zero(basis);
   Eigen::MatrixXd a = ridge * Eigen::MatrixXd::Identity(d, d);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(d);
   Eigen::VectorXd phi(d);

@@ -42,6 +42,9 @@ inline constexpr int kMaxCorrectionFeatures = 64;
 class Correction final : public AccelerationCorrection {
  public:
   Correction() = default;  // zero: no features, mean and variance 0
+  // Zero on `basis`: zero weights and covariance (what a model file holds when no
+  // correction helped).
+  static Correction Zero(const CorrectionBasis& basis);
   // weights: FeatureCount() values; covariance: FeatureCount()^2, row-major, symmetric.
   Correction(CorrectionBasis basis, std::vector<double> weights_mps2, std::vector<double> covariance_mps4,
              double noise_var_mps4);
@@ -52,7 +55,7 @@ class Correction final : public AccelerationCorrection {
   // phi(x) into `phi` (FeatureCount() values).
   void Features(const CorrectionFeatures& x, double* phi) const;
 
-  bool IsZero() const { return weights_.empty(); }
+  bool IsZero() const { return weights_.empty(); }  // no features (not: zero weights)
   const CorrectionBasis& basis() const { return basis_; }
   const std::vector<double>& weights_mps2() const { return weights_; }
   const std::vector<double>& covariance_mps4() const { return covariance_; }

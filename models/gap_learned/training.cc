@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "models/gap_learned/gap_learned_driver.h"
-#include "models/idm/evaluation.h"
 
 namespace mixsim {
 namespace {
@@ -58,7 +57,7 @@ double LossOnRuns(const std::vector<IdmDriverOptions>& nominal, const Correction
 Correction FitCorrectionOnRollouts(const std::vector<IdmDriverOptions>& nominal, const std::vector<HitlRun>& runs,
                                    const GapLearnedTrainOptions& o, const CorrectionFitSettings& f) {
   if (nominal.size() != runs.size()) throw std::invalid_argument("FitCorrectionOnRollouts: one nominal per run");
-  Correction c, best;  // the zero correction first
+  Correction c = Correction::Zero(o.basis), best = c;  // the zero correction first
   double best_loss = LossOnRuns(nominal, c, runs, o.idm);
   std::vector<CorrectionFeatures> x;
   std::vector<double> y;
@@ -102,11 +101,8 @@ GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const Gap
   m.nominal = TrainIdmModel(runs, o.idm, &idm_report);
   rep.log = idm_report.log;
   rep.evaluations = idm_report.evaluations;
-  std::vector<IdmDriverOptions> nominal;  // per run
-  for (const HitlRun& r : runs) {
-    const IdmParams& p = ProfileFor(m.nominal, o.driver_profiles ? ProfileChoice::kAuto : ProfileChoice::kPooled, r.name);
-    nominal.push_back(MeanOptions(p, m.nominal.limits));
-  }
+  // Every run rolled out with the pooled profile (one correction for all profiles).
+  const std::vector<IdmDriverOptions> nominal(runs.size(), MeanOptions(m.nominal.pooled, m.nominal.limits));
 
   CorrectionProvenance& t = m.training;
   t.iterations = o.iterations;
@@ -161,9 +157,8 @@ GapLearnedModel TrainGapLearnedModel(const std::vector<HitlRun>& runs, const Gap
   t.ridge = chosen.ridge;
   m.correction = FitCorrectionOnRollouts(nominal, runs, o, chosen);
   char buf[200];
-  const IdmDriverOptions pooled = MeanOptions(m.nominal.pooled, m.nominal.limits);
   std::snprintf(buf, sizeof buf, "correction: ridge %g, %d rounds; pooled-profile training loss %.5f (nominal %.5f)",
-                t.ridge, o.iterations, ClosedLoopLoss(GapLearnedDriver(pooled, m.correction), runs, o.idm),
+                t.ridge, o.iterations, ClosedLoopLoss(GapLearnedDriver(nominal.front(), m.correction), runs, o.idm),
                 idm_report.pooled_loss);
   rep.log.push_back(buf);
   return m;

@@ -1,7 +1,7 @@
 // `mixsim train --type gap_learned`: the idm nominal model (models/idm/training.h:
 // pooled fit, driver profiles, OU calibration) plus its correction, fitted on rollout
 // error, not one step ahead (docs/hv_model.md), DAgger-style:
-//   1. roll the pooled model (with the current correction, zero at first) out on every
+//   1. roll the pooled profile (with the current correction, zero at first) out on every
 //      training run on the closed-loop protocol (models/closed_loop.h);
 //   2. at each visited (simulated) state x_k with v_k > 0 label the correction that would
 //      have steered the simulation back toward the log:
@@ -33,8 +33,6 @@ struct GapLearnedTrainOptions {
   std::vector<double> speed_gains_per_s = {0.5, 2.0};  // k_v
   std::vector<double> gap_gains_per_s2 = {0.05, 0.2};  // k_p
   std::vector<double> ridges = {1.0, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6};
-  // Roll each training run out with its driver's profile (else the pooled one).
-  bool driver_profiles = false;
 };
 
 struct GapLearnedTrainReport {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "common/error.h"
 #include "models/closed_loop.h"
@@ -55,6 +56,15 @@ TEST(GapLearnedModelFile, RoundTripsAndDrivesBitForBit) {
   const ClosedLoopTrajectory b = RolloutOnRun(GapLearnedDriver(ob, back.correction), run);
   EXPECT_EQ(a.v_mps, b.v_mps);
   EXPECT_EQ(a.p_m, b.p_m);
+}
+
+// What training writes when no round beat the zero correction reads back.
+TEST(GapLearnedModelFile, AZeroCorrectionRoundTrips) {
+  GapLearnedModel m = Example();
+  m.correction = Correction::Zero(CorrectionBasis{});
+  const GapLearnedModel back = GapLearnedModelFromYaml(GapLearnedModelToYaml(m), "m.yaml");
+  EXPECT_EQ(back.correction.weights_mps2(), std::vector<double>(19, 0.0));
+  EXPECT_EQ(back.correction.Predict(CorrectionFeatures{20.0, 1.0, 10.0}).var_mps4, 0.0);
 }
 
 TEST(GapLearnedModelFile, ErrorsSayWhereAndWhat) {
