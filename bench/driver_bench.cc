@@ -30,8 +30,8 @@ double NsPerStep(bool sample, bool learned, long steps) {
   mixsim::IdmDriverOptions o;
   o.sample = sample;
   const mixsim::IdmDriver idm(o);
-  const mixsim::GapLearnedDriver gap(o, BenchCorrection());
-  const mixsim::DriverModel& d = learned ? static_cast<const mixsim::DriverModel&>(gap) : idm;
+  const mixsim::GapLearnedDriver learned_driver(o, BenchCorrection());
+  const mixsim::DriverModel& d = learned ? static_cast<const mixsim::DriverModel&>(learned_driver) : idm;
   mixsim::DriverState s;
   mixsim::DriverInput in;
   in.gap_m = 20.0;
