@@ -125,7 +125,9 @@ int TrainGapLearned(const TrainArgs& a, const std::vector<HitlRun>& runs) {
       runs, GapLearnedOptions(a.seed_given ? a.seed : 42, a.speed_gains_per_s, a.gap_gains_per_s2, a.ridges), &report);
   for (const std::string& line : report.log) std::cout << line << "\n";
   WriteAtomically(a.out, GapLearnedModelToYaml(model), "model file");
-  std::printf("trained on %zu runs in %.1f s; wrote %s\n", runs.size(),
+  std::printf("trained on %zu runs (%d closed-loop rollouts of the training set for the nominal fit) in %.1f s; "
+              "wrote %s\n",
+              runs.size(), report.evaluations,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
   return 0;
 }
