@@ -201,18 +201,21 @@ TEST(HvLimits, SampledHumansStayWithinTheLimitsOnBullet) {
 
 // The paper's arx_gp human reproduces the trajectories of the build before hv.limits
 // existed, byte for byte, when the limits are off. The hashes are `sha256sum` of
-// trajectory.csv from `mixsim run worlds/<w>.yaml --out /tmp/x` at commit a68e50c
-// (Debian 12, GCC 12, -ffp-contract=off); update only on a reviewed change.
+// trajectory.csv from `mixsim run worlds/paper/<w>.yaml --out /tmp/x` (Debian 12,
+// GCC 12, -ffp-contract=off); update only on a reviewed change. Last reviewed: issue 11,
+// where the only change to these files is the solver_status of the steps whose plan
+// needed AV-HV slack (5 and 10 rows: "optimal" became "solved_with_slack"); every
+// number is as at commit a68e50c.
 TEST(HvLimits, ArxGpWithoutLimitsReproducesTheTrajectoriesOfBefore) {
   const struct {
     const char* world;
     const char* sha256;
   } golden[] = {
-      {"emergency_braking", "62055558037eda4a8be4d922b7f8be0a83c106c2a8eae8c21746ff021bebf5a7"},
-      {"wltp", "9ee528b9ec5dc787103defdac05c0604d5225d448fb2b0297cf1a3faf747efcd"},
+      {"emergency_braking", "281719441f864ccfcaae849f9eba306dd4c5999a7d7768526d261d580b992813"},
+      {"wltp", "c5e30a1bc4f1e9c9dec938710bc1c9293a8ae11602b0010197c2c7e3c83221b1"},
   };
   for (const auto& g : golden) {
-    const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + g.world + ".yaml",
+    const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/paper/" + g.world + ".yaml",
                                   {"hv.limits=none"});
     EXPECT_EQ(Sha256Hex(RunWorld(w, kPlugins).files.at("trajectory.csv")), g.sha256) << g.world;
   }

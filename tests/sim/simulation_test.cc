@@ -233,11 +233,12 @@ std::map<std::string, std::vector<double>> Columns(const RunResult& r) {
   return cols;
 }
 
+// The paper's set-up (worlds/paper/): the ARX+GP human, the paper's MPC.
 WorldSpec EmergencyBrakingWorld(const std::vector<std::string>& sets = {}) {
-  return LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml", sets);
+  return LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/paper/emergency_braking.yaml", sets);
 }
 
-// The paper's emergency-braking world as shipped (learned HV, 12 m behind at rest),
+// The paper's emergency-braking world (learned HV, 12 m behind at rest),
 // nominal MPC. The HV cannot be kept Δ behind at these speeds (docs/reproduction.md):
 // the short horizon then loses feasibility of the AV-AV gaps at times. What must hold
 // anyway: the run completes, every failed solve is a counted fallback, nothing
@@ -250,7 +251,9 @@ TEST(EmergencyBraking, PaperWorldRunsThroughSolverFailuresWithoutCollision) {
   auto c = Columns(r);
   EXPECT_EQ(r.metrics.steps, 1300);
   EXPECT_EQ(r.metrics.collisions, 0);
-  EXPECT_GT(r.metrics.solver_failures, 0);  // a regression check: today's figure is 41
+  // The paper's MPC has no terminal rows: its short horizon loses the AV-AV gaps at
+  // times (41 failed solves); the shipped worlds' MPC does not (next test).
+  EXPECT_GT(r.metrics.solver_failures, 0);
   EXPECT_EQ(r.metrics.fallback_steps, r.metrics.solver_failures);
   std::printf("[ info ] paper world: AV1 distance %.2f m (paper Table II: 2413.70 m), min AV-HV %.2f m "
               "(paper 10.07 m), min AV-AV %.2f m, solver failures %d\n",
@@ -285,6 +288,35 @@ TEST(EmergencyBraking, WithRoomBehindTheLeaderTracksAndGapsHold) {
   EXPECT_NEAR(r.metrics.distance_m[0], 2413.70, 0.02 * 2413.70);  // paper Table II, AV1
   std::printf("[ info ] HV 200 m back: AV1 distance %.2f m (paper Table II: 2413.70 m)\n",
               r.metrics.distance_m[0]);
+}
+
+// The shipped world (issue 11): the gap-aware human behind, the reference a hard
+// ceiling. The leader never exceeds the ceiling, stops by the end, no solve fails,
+// the AV-AV gap never goes below Delta, nothing collides: at N = 6, 10 and 20.
+TEST(EmergencyBraking, ShippedWorldObeysTheEmergencyAndKeepsEveryHardGap) {
+  for (const char* n : {"6", "10", "20"}) {
+    for (const char* controller : {"nominal_mpc", "gp_mpc"}) {
+      const WorldSpec w =
+          LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml",
+                    {std::string("controller.name=") + controller, std::string("controller.params.horizon_steps=") + n});
+      ASSERT_FALSE(w.reference.ceiling.empty());
+      const RunResult r = RunWorld(w, kPlugins);
+      auto c = Columns(r);
+      const std::string what = std::string(controller) + " N = " + n;
+      EXPECT_EQ(r.metrics.collisions, 0) << what;
+      EXPECT_EQ(r.metrics.solver_failures, 0) << what;
+      EXPECT_EQ(r.metrics.fallback_steps, 0) << what;
+      EXPECT_GE(r.metrics.min_gap_av_av_m, w.delta_m - 1e-6) << what;
+      const auto& v1 = c["av1_v_mps"];
+      for (size_t k = 0; k < v1.size(); ++k) {
+        ASSERT_LE(v1[k], w.reference.ceiling.AtStep(static_cast<std::int64_t>(k)) + 1e-6) << what << " row " << k;
+      }
+      EXPECT_LE(v1.back(), 0.5) << what;
+      std::printf("[ info ] emergency_braking %s: AV1 %.2f m, end %.3f m/s, min AV-HV %.2f m, min AV-AV %.4f m\n",
+                  what.c_str(), r.metrics.distance_m[0], v1.back(), r.metrics.min_gap_av_hv_m,
+                  r.metrics.min_gap_av_av_m);
+    }
+  }
 }
 
 }  // namespace

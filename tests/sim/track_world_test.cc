@@ -133,7 +133,28 @@ TEST(TrackWorld, TestTrackCompletesWithEveryVehicleOnTheRoad) {
   const Track track(w.plant.road.track);
   for (size_t i = 0; i < m.max_lateral_m.size(); ++i) {
     EXPECT_LT(m.max_lateral_m[i], 0.5) << "vehicle " << i;
-    EXPECT_GT(m.distance_m[i], 700.0) << "vehicle " << i;  // the whole stop-and-go profile
+    EXPECT_GT(m.distance_m[i], 600.0) << "vehicle " << i;  // the whole stop-and-go profile
+  }
+  // Every stop of the lead profile (v_ref = 0 after the start) is a stop of the leader:
+  // the reference is its hard ceiling (issue 11).
+  {
+    std::istringstream t(r.files.at("trajectory.csv"));
+    std::string line;
+    std::getline(t, line);
+    int stopped_rows = 0;
+    while (std::getline(t, line)) {
+      std::stringstream ls(line);
+      std::string ts, vref, p1, v1;
+      std::getline(ls, ts, ',');
+      std::getline(ls, vref, ',');
+      std::getline(ls, p1, ',');
+      std::getline(ls, v1, ',');
+      if (std::stod(ts) > 1.0 && std::stod(vref) == 0.0) {
+        ++stopped_rows;
+        EXPECT_LT(std::stod(v1), 0.3) << "t = " << ts;
+      }
+    }
+    EXPECT_GT(stopped_rows, 100);
   }
   EXPECT_LT(m.distance_m[0] + w.avs[0].p0_m, track.end_s());  // the lead stayed on the track
   // The log carries the steering, and the run writes the centreline for the renderer.
