@@ -4,7 +4,8 @@ foreach(t error params yaml_params csv format sha256 text_file)
   mixsim_add_test(${t}_test SOURCES common/${t}_test.cc LIBS mixsim_common)
 endforeach()
 # controllers/mpc/: one test per source file, sharing tests/controllers/mpc/fixtures.h.
-foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config nominal)
+foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config nominal hv_predictor
+    recursive_feasibility)
   mixsim_add_test(${t}_test SOURCES controllers/mpc/${t}_test.cc LIBS mixsim_mpc)
 endforeach()
 mixsim_add_test(acc_test SOURCES controllers/acc/acc_test.cc LIBS mixsim_acc)
