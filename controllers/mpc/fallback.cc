@@ -43,7 +43,11 @@ bool PlanStillFeasible(const ControllerContext& ctx, const MpcConfig& cfg, const
       v[av] += ctx.dt_s * accel_mps2[av * horizon + offset + i - 1];
       if (v[av] < lim.v_min_mps - tol || v[av] > lim.v_max_mps + tol) return false;
     }
-    if (static_cast<int>(obs.v_limit_mps.size()) >= i && v[0] > obs.v_limit_mps[i - 1] + tol) return false;
+    // The leader's limit, or full braking towards it when the plant left it above.
+    if (static_cast<int>(obs.v_limit_mps.size()) >= i &&
+        v[0] > std::max(obs.v_limit_mps[i - 1], obs.av_v_mps[0] + ctx.dt_s * lim.a_min_mps2 * i) + tol) {
+      return false;
+    }
     if (i < cfg.gap_from_step) continue;
     for (int av = 1; av < na; ++av) {  // (17f)
       if (p[av - 1] - p[av] < ctx.delta_m - tol) return false;

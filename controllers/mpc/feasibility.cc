@@ -25,12 +25,6 @@ bool CertainlyInfeasible(const ControllerContext& ctx, const MpcConfig& cfg, con
       return true;
     }
   }
-  if (!obs.v_limit_mps.empty() && obs.av_v_mps[0] + T * lim.a_min_mps2 > obs.v_limit_mps[0] + kMargin) {
-    std::snprintf(buf, sizeof buf, "the leader's hard limit %.3f m/s is out of reach at %.3f m/s",
-                  obs.v_limit_mps[0], obs.av_v_mps[0]);
-    *why = buf;
-    return true;
-  }
   for (int n = 1; n < ctx.num_avs; ++n) {  // (17f) per pair
     double vf = obs.av_v_mps[n - 1], vr = obs.av_v_mps[n];
     double gap = obs.av_p_m[n - 1] - obs.av_p_m[n];

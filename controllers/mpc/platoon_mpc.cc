@@ -192,7 +192,9 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
       double& a = x[qp_.accel_var(av, i)];
       a = std::clamp(a, lim.a_min_mps2, lim.a_max_mps2);
       double v_max = lim.v_max_mps;
-      if (av == 0 && static_cast<int>(obs.v_limit_mps.size()) > i) v_max = std::min(v_max, obs.v_limit_mps[i]);
+      if (av == 0 && static_cast<int>(obs.v_limit_mps.size()) > i) {
+        v_max = std::min(v_max, std::max(obs.v_limit_mps[i], obs.av_v_mps[0] + T * lim.a_min_mps2 * (i + 1)));
+      }
       if (v + T * a > v_max) a = std::max(lim.a_min_mps2, (v_max - v) / T);
       if (v + T * a < lim.v_min_mps) a = std::min(lim.a_max_mps2, (lim.v_min_mps - v) / T);
       v += T * a;

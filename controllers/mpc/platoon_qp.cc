@@ -229,8 +229,11 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
       d->x_lower[vel(av, i)] = lim.v_min_mps;
       d->x_upper[vel(av, i)] = lim.v_max_mps;
       // The leader's hard limit (an emergency), shaped by the braking limit by the world.
+      // A leader already above it (a plant that does not follow (9) exactly, e.g. Bullet's
+      // pedal loop) gets full braking as its bound until it is below: never infeasible.
       if (av == 0 && static_cast<int>(obs.v_limit_mps.size()) >= i) {
-        d->x_upper[vel(0, i)] = std::min(lim.v_max_mps, obs.v_limit_mps[i - 1]);
+        const double braking = obs.av_v_mps[0] + T * lim.a_min_mps2 * i;
+        d->x_upper[vel(0, i)] = std::min(lim.v_max_mps, std::max(obs.v_limit_mps[i - 1], braking));
       }
     }
     set_row(row_of(vel(av, 1)), obs.av_v_mps[av]);
