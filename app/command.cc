@@ -9,4 +9,10 @@ void AddWorldArgs(CLI::App* cmd, WorldArgs* a) {
                   "Directory searched first for controller plugins (repeatable)");
 }
 
+void AddOutOption(CLI::App* cmd, std::string* dir, const std::string& description) {
+  cmd->add_option("--out", *dir, description)->check([](const std::string& s) {
+    return s.empty() ? std::string("expected a directory path, got ''") : std::string();
+  });
+}
+
 }  // namespace mixsim

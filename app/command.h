@@ -1,7 +1,9 @@
 // The CLI's commands behind one small interface: each registers its subcommand and
 // options with CLI11 and runs when chosen. main.cc holds only the list of commands.
-// Exit codes: 0 success, 2 bad input (world file, parameters, plugin, arguments,
-// malformed run files: ConfigError), 1 an internal error.
+// Exit codes (docs/reliability.md): 0 success, 2 bad input (world file, parameters,
+// plugin, arguments, malformed run files: ConfigError), 3 a run stopped at a
+// non-finite or impossible state (its files written), 130 / 143 interrupted by SIGINT /
+// SIGTERM (temporaries removed), 1 an internal error.
 #pragma once
 
 #include <memory>
@@ -37,5 +39,9 @@ struct WorldArgs {
   std::vector<std::string> plugin_dirs;
 };
 void AddWorldArgs(CLI::App* cmd, WorldArgs* a);
+// --out DIR, which must not be empty.
+void AddOutOption(CLI::App* cmd, std::string* dir, const std::string& description);
+
+inline constexpr int kExitInvalidState = 3;
 
 }  // namespace mixsim

@@ -29,6 +29,11 @@ std::vector<std::string> SplitNames(const std::string& csv) {
   for (size_t start = 0; start <= csv.size();) {
     const size_t comma = csv.find(',', start);
     const std::string n = csv.substr(start, comma - start);
+    // Each names a run directory inside the comparison's.
+    if (n.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) {
+      throw ConfigError(SourceMark{"--controllers " + csv, 0, 0}, "",
+                        "expected plugin names of lower-case letters, digits and _, got '" + n + "'");
+    }
     if (!n.empty()) names.push_back(n);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -63,7 +68,7 @@ class CompareCommand final : public CliCommand {
     CLI::App* cmd = app->add_subcommand("compare", "Run a world with several controllers and compare them");
     AddWorldArgs(cmd, &world_);
     cmd->add_option("--controllers", controllers_, "Comma-separated controller names")->capture_default_str();
-    cmd->add_option("--out", out_dir_, "Output directory (default: <output.dir>_compare)");
+    AddOutOption(cmd, &out_dir_, "Output directory (default: <output.dir>_compare)");
     cmd->add_flag("--force", force_, "Replace an existing output directory");
     cmd->add_flag("--quiet", quiet_, "Do not print the tables");
     return cmd;
@@ -75,18 +80,26 @@ class CompareCommand final : public CliCommand {
     const std::string out_dir = out_dir_.empty() ? world.output.dir + "_compare" : out_dir_;
     OutputDirectory out(out_dir, force_);
     // Load every controller first, so a bad name or parameter fails before any run.
-    for (const std::string& n : names) LoadController(world.WithController(n), PluginSearchPath(world_.plugin_dirs));
+    const SourceMark names_mark{"--controllers " + controllers_, 0, 0};
+    for (const std::string& n : names) {
+      WorldSpec w = world.WithController(n);
+      w.controller.name_mark = names_mark;
+      LoadController(w, PluginSearchPath(world_.plugin_dirs));
+    }
     std::vector<ComparisonEntry> entries;
+    std::string invalid;  // the first run stopped at an invalid state
     for (const std::string& n : names) {
       RunSpec spec;
       spec.world_file = world_.world;
       spec.overrides = world_.sets;
       spec.plugin_dirs = world_.plugin_dirs;
       spec.controller = n;
+      spec.controller_mark = names_mark;
       spec.out_dir = (fs::path(out.staging_dir()) / n).string();
       const RunOutcome o = RunToDirectory(spec);
       if (!quiet_) std::cout << MetricsTable(o.world, o.metrics) << "\n";
       entries.push_back({n, o.metrics});
+      if (invalid.empty() && !o.metrics.invalid_state.empty()) invalid = n + ": " + o.metrics.invalid_state;
     }
     out.Write(rf::kComparisonJson, ComparisonJson(world, entries));
     const std::string report = ComparisonMarkdown(world, entries);
@@ -94,6 +107,10 @@ class CompareCommand final : public CliCommand {
     AddFigures(report, &out);
     out.Commit();
     if (!quiet_) std::cout << report << "\nresults in " << out_dir << "/\n";
+    if (!invalid.empty()) {
+      std::cerr << "mixsim: " << invalid << "; that run stopped, the comparison up to then is in " << out_dir << "/\n";
+      return kExitInvalidState;
+    }
     return 0;
   }
 

@@ -9,6 +9,7 @@
 
 #include "app/command.h"
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "sim/output.h"
 
 namespace mixsim {
@@ -42,6 +43,7 @@ int Main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+  InstallInterruptHandlers();
   try {
     for (size_t i = 0; i < commands.size(); ++i) {
       if (*subcommands[i]) return commands[i]->Run();
@@ -49,6 +51,10 @@ int Main(int argc, char** argv) {
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const Interrupted& e) {
+    // Thrown by the loops once the signal arrived; the unwinding removed the temporaries.
+    std::cerr << "mixsim: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::cerr << "mixsim: internal error: " << e.what() << "\n";
     return 1;

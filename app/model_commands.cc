@@ -24,12 +24,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Fewer rows than this train and score nothing (the ARX model alone needs 4 of history).
+constexpr size_t kMinRunRows = 20;
+
+// Throws ConfigError "path: ..." unless `path` can name a file to write (it is not a
+// directory); checked before the work that produces it.
+void CheckOutputFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw ConfigError(SourceMark{path, 0, 0}, "", "cannot write the " + what + "; expected a file path, got a directory");
+  }
+}
+
 std::vector<HitlRun> LoadRuns(const std::vector<std::string>& paths, bool keep_collisions) {
   HitlLoadOptions opt;
   opt.cut_at_collision = !keep_collisions;
   std::vector<HitlRun> runs;
   for (const std::string& p : paths) {
     runs.push_back(LoadHitlRun(p, opt));
+    if (runs.back().rows.size() < kMinRunRows) {
+      throw ConfigError(SourceMark{p, 0, 0}, "",
+                        "expected a run of at least " + std::to_string(kMinRunRows) + " rows (before any collision), got " +
+                            std::to_string(runs.back().rows.size()));
+    }
     for (const std::string& w : runs.back().warnings) std::cerr << "warning: " << w << "\n";
   }
   return runs;
@@ -38,15 +55,26 @@ std::vector<HitlRun> LoadRuns(const std::vector<std::string>& paths, bool keep_c
 // Writes `text` to a temporary sibling and renames it over `path`, so a failed
 // write never leaves a half-written file. `what` names the file in the error.
 void WriteAtomically(const std::string& path, const std::string& text, const std::string& what) {
+  CheckOutputFile(path, what);
   const fs::path target = fs::absolute(path);
-  fs::create_directories(target.parent_path());
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot write the " + what + "; expected a path in a writable directory, got '" + ec.message() + "'");
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp");
   {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
-    if (!out) throw ConfigError(SourceMark{path, 0, 0}, "", "cannot write the " + what);
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw ConfigError(SourceMark{path, 0, 0}, "", "cannot write the " + what);
+    }
   }
-  fs::rename(tmp, target);
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw ConfigError(SourceMark{path, 0, 0}, "", "cannot write the " + what + "; expected a writable file path");
+  }
 }
 
 HvTrainOptions TrainOptions(int inducing, int subsample, int restarts, std::uint64_t seed) {
@@ -186,6 +214,7 @@ HumanModelUnderTest GapLearnedUnderTest(const std::string& path) {
 
 int TrainCommand(const TrainArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
+  CheckOutputFile(a.out, "model file");
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);
   if (a.type == "idm") return TrainIdm(a, runs);
   if (a.type == "gap_learned") return TrainGapLearned(a, runs);
@@ -202,6 +231,7 @@ int TrainCommand(const TrainArgs& a) {
 
 int EvaluateCommand(const EvaluateArgs& a) {
   if (a.runs.empty()) throw ConfigError(SourceMark{"--runs", 0, 0}, "", "expected at least one run CSV, got none");
+  if (!a.json.empty()) CheckOutputFile(a.json, "evaluation file");
   const std::optional<std::string> format = ModelFileFormat(a.model);
   if (format == std::string(kHumanModelFormat)) {
     return EvaluateHuman(a, IdmUnderTest(a.model), LoadRuns(a.runs, a.keep_collisions));

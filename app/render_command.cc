@@ -17,11 +17,13 @@ class RenderCommand final : public CliCommand {
     CLI::App* cmd = app->add_subcommand("render", "Render the clip of an existing run from its logs");
     cmd->add_option("run_dir", run_dir_, "Run directory")->required();
     AddVideoOptions(cmd, &video_, true);
+    cmd->add_flag("--force", force_, "Replace an existing clip");
     cmd->add_flag("--quiet", quiet_, "Do not print the clip's figures");
     return cmd;
   }
 
   int Run() override {
+    CheckClipPath(video_.path, false, force_);
     const render::RunLog log = render::LoadRunLog(run_dir_);  // ConfigError on a bad directory
     const render::ClipStats st = render::RenderClip(log, video_.path, ClipOptionsOf(video_));
     if (!quiet_) {
@@ -35,7 +37,7 @@ class RenderCommand final : public CliCommand {
  private:
   std::string run_dir_;
   VideoArgs video_;
-  bool quiet_ = false;
+  bool quiet_ = false, force_ = false;
 };
 
 }  // namespace

@@ -13,8 +13,8 @@ class RunCommand final : public CliCommand {
   CLI::App* Register(CLI::App* app) override {
     CLI::App* cmd = app->add_subcommand("run", "Run a world headless and write its results");
     AddWorldArgs(cmd, &world_);
-    cmd->add_option("--out", spec_.out_dir, "Output directory (default: the world's output.dir)");
-    cmd->add_flag("--force", spec_.force, "Replace an existing output directory");
+    AddOutOption(cmd, &spec_.out_dir, "Output directory (default: the world's output.dir)");
+    cmd->add_flag("--force", spec_.force, "Replace an existing run directory (or clip)");
     cmd->add_flag("--quiet", quiet_, "Do not print the metrics table");
     AddVideoOptions(cmd, &spec_.video, false);
     return cmd;
@@ -28,6 +28,11 @@ class RunCommand final : public CliCommand {
     if (!quiet_) {
       std::cout << MetricsTable(o.world, o.metrics) << "  results in " << o.out_dir << "/\n";
       if (!o.clip.empty()) std::cout << "  clip " << o.clip << "\n";
+    }
+    if (!o.metrics.invalid_state.empty()) {
+      std::cerr << "mixsim: " << o.metrics.invalid_state << "; the run stopped, its log up to then is in "
+                << o.out_dir << "/\n";
+      return kExitInvalidState;
     }
     return 0;
   }

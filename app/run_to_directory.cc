@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "common/run_files.h"
+#include "render/clip.h"
 #include "sim/output.h"
 #include "sim/plugin_loader.h"
 #include "sim/runner.h"
@@ -45,7 +46,14 @@ class ProgressBar {
 RunOutcome RunToDirectory(const RunSpec& spec) {
   RunOutcome o;
   o.world = LoadWorld(spec.world_file, spec.overrides);
-  if (!spec.controller.empty()) o.world = o.world.WithController(spec.controller);
+  if (!spec.controller.empty()) {
+    o.world = o.world.WithController(spec.controller);
+    o.world.controller.name_mark = spec.controller_mark;  // a bad name is the caller's argument
+  }
+  if (!spec.video.path.empty()) {
+    CheckClipPath(spec.video.path, true, spec.force);
+    render::CheckClipFrames(o.world.duration_s, spec.video.fps);
+  }
   o.out_dir = spec.out_dir.empty() ? o.world.output.dir : spec.out_dir;
   OutputDirectory out(o.out_dir, spec.force);  // refuses an existing directory before the run
   RunResult result;

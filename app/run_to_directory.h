@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/video_options.h"
+#include "common/error.h"
 #include "sim/metrics.h"
 #include "sim/world_spec.h"
 
@@ -17,6 +18,7 @@ struct RunSpec {
   std::string world_file;
   std::vector<std::string> overrides;    // --set key.path=value
   std::string controller;                // empty: the world's own
+  SourceMark controller_mark;            // where `controller` was given, for its errors
   std::vector<std::string> plugin_dirs;  // searched before the default plugin path
   std::string out_dir;                   // empty: the world's output.dir
   bool force = false;                    // replace an existing directory
@@ -32,8 +34,9 @@ struct RunOutcome {
 };
 
 // Throws ConfigError for bad input (the world, a parameter, the plugin, an existing
-// output directory without `force`) before anything is written; a failed run leaves
-// no directory behind.
+// output directory without `force`, the clip's path) before anything is written; a
+// failed run leaves no directory behind. A run stopped at an invalid state is written
+// and committed like any other: its metrics say so (RunMetrics::invalid_state).
 RunOutcome RunToDirectory(const RunSpec& spec);
 
 }  // namespace mixsim

@@ -19,9 +19,17 @@ struct VideoArgs {
   std::string size = "1280x720";
   std::string camera = "chase";
 };
-// --video, --fps, --size, --camera; `required` makes --video mandatory.
+// --video, --fps, --size, --camera; `required` makes --video mandatory, otherwise the
+// others need --video.
 void AddVideoOptions(CLI::App* cmd, VideoArgs* v, bool required);
 render::ClipOptions ClipOptionsOf(const VideoArgs& v);
+
+// Throws ConfigError "--video PATH: ..." unless PATH ends in .mp4 and can be written:
+// for `render` (`in_run` false) and an absolute `run --video`, its directory exists and
+// is writable and PATH is not a directory, nor an existing file without `force`; a
+// relative `run --video` stays inside the run directory (no .., no leading /). Called
+// before anything is run or rendered.
+void CheckClipPath(const std::string& path, bool in_run, bool force);
 
 // Renders the clip of a finished run (its files in memory) for `mixsim run --video`.
 // A relative path is inside the output directory and is written with it (so a failed

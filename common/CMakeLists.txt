@@ -9,6 +9,7 @@ add_library(mixsim_common STATIC
   csv.cc
   format.cc
   text_file.cc
+  interrupt.cc
   sha256.cc
   run_files.cc
 )

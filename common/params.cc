@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 namespace mixsim {
 namespace {
@@ -29,6 +30,28 @@ std::string FormatNumber(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+// The Levenshtein distance between two keys.
+size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// A typo: at most two edits away, and fewer than half the key's length.
+bool CloseTo(std::string_view typed, std::string_view key) {
+  const size_t d = EditDistance(typed, key);
+  return d > 0 && d <= 2 && 2 * d < key.size();
 }
 
 std::string RangeText(double lo, double hi) {
@@ -71,6 +94,14 @@ void ParamReader::Use(std::string_view key) { Find(key); }
 
 void ParamReader::Require(std::string_view key, std::string_view what) const {
   if (!Has(key)) {
+    // A key that is missing because it was mistyped: blame the typo.
+    for (size_t i = 0; i < params_.entries.size(); ++i) {
+      const ParamEntry& e = params_.entries[i];
+      if (!used_[i] && CloseTo(e.key, key)) {
+        throw ConfigError(e.key_mark, KeyPath(e.key),
+                          "unknown key '" + e.key + "'; did you mean " + std::string(key) + "?");
+      }
+    }
     throw ConfigError(params_.mark, KeyPath(key), "missing key; expected " + std::string(what));
   }
 }
@@ -211,7 +242,12 @@ std::string ParamReader::Path(std::string_view key, const std::string& default_v
   if (path.is_relative() && !params_.base_dir.empty()) {
     path = std::filesystem::path(params_.base_dir) / path;
   }
-  return path.lexically_normal().string();
+  const std::string resolved = path.lexically_normal().string();
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(resolved, ec);
+  if (std::filesystem::is_directory(st)) Fail(key, "expected a file, got the directory '" + resolved + "'");
+  if (!std::filesystem::exists(st)) Fail(key, "expected an existing file, got no such file '" + resolved + "'");
+  return resolved;
 }
 
 void ParamReader::Finish() const {
@@ -219,9 +255,13 @@ void ParamReader::Finish() const {
     if (!used_[i]) {
       const ParamEntry& e = params_.entries[i];
       std::string expected;
-      for (size_t k = 0; k < known_.size(); ++k) expected += (k ? ", " : "") + known_[k];
+      std::string guess;
+      for (size_t k = 0; k < known_.size(); ++k) {
+        expected += (k ? ", " : "") + known_[k];
+        if (guess.empty() && CloseTo(e.key, known_[k])) guess = "; did you mean " + known_[k] + "?";
+      }
       throw ConfigError(e.key_mark, KeyPath(e.key),
-                        "unknown key; expected one of " + expected + ", got '" + e.key + "'");
+                        "unknown key; expected one of " + expected + ", got '" + e.key + "'" + guess);
     }
   }
 }

@@ -62,7 +62,8 @@ class ParamReader {
   void Use(std::string_view key);
   // Throws "missing key; expected <what>" at the map's position unless present.
   void Require(std::string_view key, std::string_view what) const;
-  // A path parameter resolved against Params::base_dir when relative.
+  // An input file resolved against Params::base_dir when relative; fails at the key
+  // for a file that does not exist or is a directory.
   std::string Path(std::string_view key, const std::string& default_value);
 
   // Throws ConfigError for the first key that was never read.

@@ -1,6 +1,9 @@
 #include "common/run_files.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -222,6 +225,22 @@ std::vector<std::string> ComparisonControllers(const std::string& comparison_jso
     if (key != kTimeRatioKey && value.is_object()) names.push_back(key);
   }
   return names;
+}
+
+bool IsMixsimDirectory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  if (fs::is_empty(dir, ec) && !ec) return true;
+  for (const char* name : {kManifestJson, kComparisonJson}) {
+    std::ifstream in(fs::path(dir) / name, std::ios::binary);
+    if (!in) continue;
+    std::ostringstream text;
+    text << in.rdbuf();
+    const Json j = Json::parse(text.str(), nullptr, false);
+    if (name == std::string(kManifestJson) ? j.is_object() && j.contains(kMixsimVersion) : j.is_object()) return true;
+  }
+  return false;
 }
 
 }  // namespace mixsim::run_files

@@ -46,6 +46,7 @@ namespace collision {
 inline constexpr const char* kEndedBy = "ended_by";
 inline constexpr const char* kEndedByDuration = "duration";    // ran to duration_s
 inline constexpr const char* kEndedByCollision = "collision";  // on_collision: stop
+inline constexpr const char* kEndedByInvalidState = "invalid_state";  // a non-finite or impossible state
 inline constexpr const char* kFirst = "first_collision";
 inline constexpr const char* kEvents = "collision_events";
 inline constexpr const char* kTime = "t_s";
@@ -119,6 +120,10 @@ std::string ManifestToJson(const Manifest& m);
 // Throws ConfigError "<source>:line:col: ..." for text that is not JSON, and
 // "<source>: <key>: expected ..., got ..." for a missing key or a value of the wrong type.
 Manifest ParseManifest(const std::string& text, const std::string& source = kManifestJson);
+
+// Whether `dir` is something `--force` may replace: an empty directory, a run directory
+// (manifest.json with mixsim_version) or a comparison directory (a comparison.json map).
+bool IsMixsimDirectory(const std::string& dir);
 
 // comparison.json: {"<controller>": {metrics.json's keys}, ..., "time_ratio": {...}}.
 inline constexpr const char* kTimeRatioKey = "time_ratio";

@@ -8,6 +8,10 @@ namespace {
 
 std::string ScalarText(const YAML::Node& n) { return n.Scalar(); }
 
+const char* KindOf(const YAML::Node& n) {
+  return n.IsSequence() ? "a list" : n.IsMap() ? "a map" : n.IsNull() ? "nothing" : "a scalar";
+}
+
 bool IsIndex(const std::string& s, size_t* out) {
   if (s.empty()) return false;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), *out);
@@ -24,7 +28,13 @@ SourceMark MarkOf(const YAML::Node& node, const std::string& key_path, const Yam
     }
   }
   const YAML::Mark m = node.Mark();
-  if (m.line < 0) return SourceMark{src.file, 0, 0};
+  if (m.line < 0) {
+    // A map --set created to hold its value: blame the --set beneath it.
+    for (const std::string& o : src.overridden) {
+      if (o.rfind(key_path + ".", 0) == 0 || o.rfind(key_path + "[", 0) == 0) return SourceMark{"--set " + o, 0, 0};
+    }
+    return SourceMark{src.file, 0, 0};
+  }
   return SourceMark{src.file, m.line + 1, m.column + 1};
 }
 
@@ -86,9 +96,24 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, YamlSource* s
   for (size_t start = 0;;) {
     const size_t dot = path.find('.', start);
     parts.push_back(path.substr(start, dot - start));
+    if (parts.back().empty()) {
+      throw ConfigError(mark, path, "expected a key path of non-empty names joined by '.', got '" + path + "'");
+    }
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
+  // The map (or list) `parts[i]` is looked up in; yaml-cpp throws on a scalar.
+  const auto check_container = [&](const YAML::Node& cur, size_t i) {
+    size_t index = 0;
+    const bool list_index = cur.IsSequence() && IsIndex(parts[i], &index);
+    if (list_index || cur.IsMap() || !cur.IsDefined() || cur.IsNull()) return;
+    std::string at;
+    for (size_t k = 0; k < i; ++k) at += (k ? "." : "") + parts[k];
+    if (cur.IsSequence()) {
+      throw ConfigError(mark, path, "expected a list index at '" + at + "', got '" + parts[i] + "'");
+    }
+    throw ConfigError(mark, path, "expected a map at '" + at + "' to set '" + parts[i] + "' in, got " + KindOf(cur));
+  };
   YAML::Node value;
   try {
     value = YAML::Load(text);
@@ -99,6 +124,7 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, YamlSource* s
   std::vector<YAML::Node> chain{root};
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node cur = chain.back();
+    check_container(cur, i);
     size_t index = 0;
     if (cur.IsSequence() && IsIndex(parts[i], &index)) {
       if (index >= cur.size()) {
@@ -112,6 +138,7 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, YamlSource* s
     }
   }
   YAML::Node parent = chain.back();
+  check_container(parent, parts.size() - 1);
   size_t index = 0;
   if (parent.IsSequence() && IsIndex(parts.back(), &index)) {
     if (index >= parent.size()) {

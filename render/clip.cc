@@ -12,14 +12,29 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.h"
+#include "common/interrupt.h"
+#include "common/limits.h"
 #include "render/video_encoder.h"
 
 namespace mixsim::render {
 
 std::int64_t ClipFrames(const RunLog& log, int fps) {
+  return ClipFrames(log.rows.empty() ? 0.0 : log.EndTime() - log.rows.front().t_s, fps);
+}
+
+std::int64_t ClipFrames(double span_s, int fps) {
   // The epsilon keeps 130 s * 30 fps at 3900 despite binary fractions.
-  const double span_s = log.rows.empty() ? 0.0 : log.EndTime() - log.rows.front().t_s;
   return static_cast<std::int64_t>(std::floor(span_s * fps + 1e-6)) + 1;
+}
+
+void CheckClipFrames(double span_s, int fps) {
+  const std::int64_t n = ClipFrames(span_s, fps);
+  if (n > limits::kMaxClipFrames) {
+    throw ConfigError(SourceMark{"--fps " + std::to_string(fps), 0, 0}, "",
+                      "expected a clip of at most " + std::to_string(limits::kMaxClipFrames) +
+                          " frames (the run's duration times --fps), got " + std::to_string(n));
+  }
 }
 
 ClipStats RenderClip(const RunLog& log, const std::string& path, const ClipOptions& o) {
@@ -29,6 +44,8 @@ ClipStats RenderClip(const RunLog& log, const std::string& path, const ClipOptio
   // The temporary keeps the .mp4 extension: the muxer is chosen explicitly, but ffmpeg
   // tools looking at a leftover should still know what it is.
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp.mp4");
+  const std::int64_t n = ClipFrames(log, o.fps);
+  CheckClipFrames(log.rows.empty() ? 0.0 : log.EndTime() - log.rows.front().t_s, o.fps);
   ClipStats st;
   using Clock = std::chrono::steady_clock;
   try {
@@ -85,8 +102,8 @@ ClipStats RenderClip(const RunLog& log, const std::string& path, const ClipOptio
       }
     };
     std::optional<Join> join(std::in_place, mu, cv, done, worker);
-    const std::int64_t n = ClipFrames(log, o.fps);
     for (std::int64_t k = 0; k < n; ++k) {
+      ThrowIfInterrupted();
       const auto t0 = Clock::now();
       const auto& px = renderer.Render(FrameAt(log, log.rows.front().t_s + static_cast<double>(k) / o.fps));
       st.render_s += std::chrono::duration<double>(Clock::now() - t0).count();

@@ -25,6 +25,10 @@ struct ClipStats {
 // Frames at t = t_0 + k / fps for k = 0 .. floor((t_end - t_0) * fps): the first and the final state
 // are both shown, so the clip lasts frames / fps seconds.
 std::int64_t ClipFrames(const RunLog& log, int fps);
+// The same for a run of `span_s` seconds.
+std::int64_t ClipFrames(double span_s, int fps);
+// Throws ConfigError "--fps N: ..." for a clip of more than limits::kMaxClipFrames.
+void CheckClipFrames(double span_s, int fps);
 
 // Writes the MP4 to a temporary name beside `path` and renames it into place, so a
 // failed render leaves nothing behind. Throws std::runtime_error.

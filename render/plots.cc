@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/error.h"
 #include "common/run_files.h"
 #include "render/run_log.h"
 
@@ -116,7 +117,15 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
   std::vector<std::string> runs = compare ? ComparisonControllers(dir) : std::vector<std::string>{""};
   if (compare && runs.empty()) throw std::runtime_error(dir + ": " + rf::kComparisonJson + " names no run directory");
   std::vector<RunLog> logs;
-  for (const std::string& r : runs) logs.push_back(LoadRunLog((fs::path(dir) / r).string()));
+  for (const std::string& r : runs) {
+    const fs::path run = fs::path(dir) / r;
+    // The figures are titled and labelled from it (world, controller, the Δ line).
+    if (!fs::exists(run / rf::kManifestJson)) {
+      throw ConfigError(SourceMark{(run / rf::kManifestJson).string(), 0, 0}, "",
+                        "expected the run's manifest.json (mixsim run writes it), got no such file");
+    }
+    logs.push_back(LoadRunLog(run.string()));
+  }
   const std::vector<std::string>& veh = logs.front().vehicles;
   const size_t n = veh.size();
   const double delta = logs.front().delta_m;
@@ -127,6 +136,19 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
     const std::string csv = fs::absolute(fs::path(dir) / runs[r] / rf::kTrajectoryCsv).string();
     const std::string suffix = compare ? " (" + runs[r] + ")" : "";
     const int dash = static_cast<int>(r % 5) + 1;
+    // Every column drawn, present: gnuplot would fail on a missing one without a word of which.
+    const std::vector<std::string>& header = logs[r].columns;
+    const auto need = [&](const std::string& column) {
+      if (std::find(header.begin(), header.end(), column) == header.end()) {
+        throw ConfigError(SourceMark{(fs::path(dir) / runs[r] / rf::kTrajectoryCsv).string(), 1, 1}, "",
+                          "missing column '" + column + "'; expected every column the plots draw");
+      }
+    };
+    for (size_t v = 0; v < n; ++v) {
+      need(rf::VehicleColumn(veh[v], col::kSpeed));
+      need(rf::VehicleColumn(veh[v], col::kPosition));
+      if (v + 1 < n) need(rf::VehicleColumn(veh[v], col::kAccel)), need(rf::GapColumn(veh[v], veh[v + 1]));
+    }
     if (r == 0) speeds.push_back(Column(csv, col::kVRef, "reference", "#000000", 3));
     for (size_t v = 0; v < n; ++v) {
       speeds.push_back(Column(csv, rf::VehicleColumn(veh[v], col::kSpeed), veh[v] + suffix, VehicleColour(v, n), dash));

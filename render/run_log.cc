@@ -63,6 +63,10 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files, const std::s
     const bool last = i + 1 == t.num_rows();
     LogRow r;
     r.t_s = t.Number(i, t_col);
+    if (!log.rows.empty() && !(r.t_s > log.rows.back().t_s)) {
+      t.Fail(i, t_col, "t_s: expected a time after the previous row's (> " + std::string(t.Text(i - 1, t_col)) +
+                           "), got " + std::string(t.Text(i, t_col)));
+    }
     r.v_ref_mps = t.Number(i, vref_col);
     for (size_t v = 0; v < log.vehicles.size(); ++v) {
       r.p_m.push_back(t.Number(i, p_col[v]));

@@ -114,7 +114,9 @@ std::vector<MetricDef> MakeBuiltin() {
   d = {};
   d.key = rc::kEndedBy, d.label = "ended by", d.in_table = false;
   d.json = [](const RunMetrics& m, Json* j) {
-    *j = m.stopped_at_collision ? rc::kEndedByCollision : rc::kEndedByDuration;
+    *j = !m.invalid_state.empty() ? rc::kEndedByInvalidState
+         : m.stopped_at_collision ? rc::kEndedByCollision
+                                  : rc::kEndedByDuration;
   };
   add(d);
 

@@ -32,6 +32,9 @@ struct RunMetrics {
   std::vector<CollisionEvent> collision_events;
   int collisions = 0;
   bool stopped_at_collision = false;  // on_collision: stop ended the run (set by the caller)
+  // Non-empty when the run stopped at a non-finite or impossible state (set by the
+  // caller): what was wrong (Simulation::InvalidState).
+  std::string invalid_state;
   // Per consecutive pair: min over states of bumper gap / closing speed while closing
   // (inf if never closing). Per vehicle (av1..avN, hv): the largest deceleration and
   // the largest |jerk| from one period's acceleration to the next.

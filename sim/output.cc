@@ -148,6 +148,7 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m, const std:
     o += std::string(m.stopped_at_collision ? "  stopped at a collision: " : "  first collision: ") + e.pair_name +
          " at t = " + FormatFixed(e.t_s, 2) + " s, impact speed " + FormatFixed(e.impact_speed_mps, 2) + " m/s\n";
   }
+  if (!m.invalid_state.empty()) o += "  stopped at an invalid state: " + m.invalid_state + "\n";
   // Pads to a width in characters, not bytes: labels carry Δ, ², ³.
   const auto pad = [](const std::string& s, size_t width, bool right) {
     size_t chars = 0;
@@ -172,24 +173,56 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m, const std:
   return o;
 }
 
-OutputDirectory::OutputDirectory(const std::string& dir, bool overwrite)
-    : dir_(dir), overwrite_(overwrite) {
-  if (fs::exists(dir_) && !overwrite_) {
-    throw ConfigError(SourceMark{dir_, 0, 0}, "",
-                      "output directory exists; expected a new directory, got an existing one "
-                      "(pass --force to replace it)");
+namespace {
+
+// "dir: what; expected ..., got the system's reason".
+ConfigError CannotCreate(const std::string& dir, const std::string& what, const std::error_code& ec) {
+  return ConfigError(SourceMark{dir, 0, 0}, "",
+                     what + "; expected a path in a writable directory, got '" + ec.message() + "'");
+}
+
+}  // namespace
+
+OutputDirectory::OutputDirectory(const std::string& dir, bool overwrite) : overwrite_(overwrite) {
+  fs::path path = fs::path(dir).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();  // "out/" is "out"
+  dir_ = path.string();
+  if (dir.empty() || dir_.empty() || path.filename() == "." || path.filename() == "..") {
+    throw ConfigError(SourceMark{"output directory", 0, 0}, "",
+                      "expected a path naming a new directory, got '" + dir + "'");
   }
-  const fs::path parent = fs::absolute(dir_).parent_path();
-  fs::create_directories(parent);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir_, ec);
+  if (fs::exists(st)) {
+    if (!overwrite_) {
+      throw ConfigError(SourceMark{dir_, 0, 0}, "",
+                        "output directory exists; expected a new directory, got an existing one "
+                        "(pass --force to replace it)");
+    }
+    if (!fs::is_directory(st)) {
+      throw ConfigError(SourceMark{dir_, 0, 0}, "",
+                        std::string("--force replaces only a directory; expected a mixsim run directory, got ") +
+                            (fs::is_symlink(st) ? "a symbolic link" : "a file"));
+    }
+    if (!run_files::IsMixsimDirectory(dir_)) {
+      throw ConfigError(SourceMark{dir_, 0, 0}, "",
+                        "--force replaces only a mixsim run or comparison directory; expected one (with its "
+                        "manifest.json or comparison.json), got a directory without");
+    }
+  }
+  const fs::path parent = fs::absolute(path).parent_path();
+  fs::create_directories(parent, ec);
+  if (ec) throw CannotCreate(dir_, "cannot create the output directory's parent " + parent.string(), ec);
   std::random_device rd;
   for (int attempt = 0; attempt < 100; ++attempt) {
     char suffix[16];
     std::snprintf(suffix, sizeof suffix, "%08x", rd());
-    const fs::path tmp = parent / ("." + fs::path(dir_).filename().string() + ".tmp-" + suffix);
-    if (fs::create_directory(tmp)) {
+    const fs::path tmp = parent / ("." + path.filename().string() + ".tmp-" + suffix);
+    if (fs::create_directory(tmp, ec)) {
       tmp_ = tmp.string();
       return;
     }
+    if (ec) throw CannotCreate(dir_, "cannot create the output directory", ec);
   }
   throw std::runtime_error("cannot create a temporary directory in " + parent.string());
 }

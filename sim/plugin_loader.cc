@@ -36,6 +36,13 @@ std::unique_ptr<Controller> ControllerPlugin::Create(const ControllerContext& ct
   }
 }
 
+bool PluginExists(const std::string& name, const std::vector<std::string>& dirs) {
+  for (const std::string& dir : dirs) {
+    if (std::filesystem::exists(std::filesystem::path(dir) / ("mixsim_controller_" + name + ".so"))) return true;
+  }
+  return false;
+}
+
 std::shared_ptr<ControllerPlugin> ControllerPlugin::Load(const std::string& name,
                                                          const std::vector<std::string>& dirs) {
   const std::string file = "mixsim_controller_" + name + ".so";

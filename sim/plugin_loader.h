@@ -40,6 +40,9 @@ class ControllerPlugin {
   const ControllerDescriptor* descriptor_ = nullptr;
 };
 
+// Whether `dirs` hold mixsim_controller_<name>.so (it is not loaded).
+bool PluginExists(const std::string& name, const std::vector<std::string>& dirs);
+
 // Where plugins are looked for: `extra` first (--plugin-dir), then each entry of
 // $MIXSIM_PLUGIN_PATH (colon-separated), then <exe dir>/../lib/mixsim/plugins,
 // which is both the build tree's and an install's layout.

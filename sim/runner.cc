@@ -11,6 +11,14 @@
 namespace mixsim {
 
 LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs) {
+  // extra_params for a controller that does not exist is a typo, not a spare.
+  for (const auto& [name, params] : world.controller.extra_params) {
+    if (!PluginExists(name, plugin_dirs)) {
+      throw ConfigError(params.mark, "controller.extra_params." + name,
+                        "unknown controller; expected the name of a controller plugin, got '" + name +
+                            "' (no mixsim_controller_" + name + ".so on the plugin path)");
+    }
+  }
   LoadedController lc;
   try {
     lc.plugin = ControllerPlugin::Load(world.controller.name, plugin_dirs);
@@ -43,6 +51,7 @@ RunResult RunWorld(const WorldSpec& world, const std::vector<std::string>& plugi
   RunResult r;
   r.metrics = metrics.metrics();
   r.metrics.stopped_at_collision = sim.StoppedAtCollision();
+  r.metrics.invalid_state = sim.InvalidState();
   r.metrics.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ManifestInfo info;

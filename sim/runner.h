@@ -20,7 +20,7 @@ namespace mixsim {
 
 // Loads the world's controller plugin and creates the controller; throws
 // ConfigError (at controller.name for a plugin that cannot be loaded, at the
-// parameter for a bad one).
+// parameter for a bad one, at controller.extra_params.NAME for a NAME no plugin has).
 LoadedController LoadController(const WorldSpec& world, const std::vector<std::string>& plugin_dirs);
 
 // The world's human-driver model (hv.driver through the factory table of models/),

@@ -1,8 +1,43 @@
 #include "sim/simulation.h"
 
 #include <chrono>
+#include <cmath>
+
+#include "common/format.h"
+#include "common/interrupt.h"
+#include "common/limits.h"
+#include "common/run_files.h"
 
 namespace mixsim {
+namespace {
+
+// The first quantity of `s` that is non-finite or faster than any vehicle, as
+// "veh: quantity at t = T s: expected ..., got X unit", or empty.
+std::string InvalidQuantity(const SimState& s) {
+  const int n = static_cast<int>(s.av_p_m.size());
+  const std::vector<std::string> names = run_files::VehicleNames(n);
+  const std::string speed_limit = FormatShortest(limits::kMaxSpeedMps);
+  for (int i = 0; i <= n; ++i) {
+    const bool hv = i == n;
+    const struct {
+      const char* name;
+      double value;
+      const char* unit;
+    } q[] = {{"position", hv ? s.hv_p_m : s.av_p_m[i], "m"},
+             {"speed", hv ? s.hv_v_mps : s.av_v_mps[i], "m/s"},
+             {"acceleration", hv ? s.hv_a_mps2 : s.av_a_mps2[i], "m/s^2"}};
+    for (const auto& [name, value, unit] : q) {
+      const bool speed = std::string_view(name) == "speed";
+      if (std::isfinite(value) && !(speed && std::abs(value) > limits::kMaxSpeedMps)) continue;
+      return names[i] + ": " + name + " at t = " + FormatShortest(s.t_s) + " s: expected a finite " + name +
+             (speed ? " within ±" + speed_limit + " m/s" : std::string()) + ", got " + FormatShortest(value) + " " +
+             unit;
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 Simulation::Simulation(const WorldSpec& world, Controller* controller, Plant* plant,
                        const DriverModel* driver)
@@ -76,6 +111,8 @@ const StepRecord& Simulation::Step() {
   plant_->Advance(cmd_, hv, &state_, &record_.command);
   record_.hv_a_mps2 = state_.hv_a_mps2;
   record_.hv_a_cmd_mps2 = hv.a_mps2;
+  invalid_state_ = InvalidQuantity(state_);
+  if (!invalid_state_.empty()) return record_;
   const bool collided = !collisions_.Next(state_).empty();
   if (collided && world_.StopsAtCollision()) stopped_at_collision_ = true;
   return record_;
@@ -85,13 +122,16 @@ void RunToEnd(Simulation* sim, const WorldSpec& world, const std::vector<RunObse
               const std::function<void(double)>& progress) {
   for (RunObserver* o : observers) o->OnStart(world, sim->state());
   const double total = static_cast<double>(world.Steps());
+  SimState before;
   while (!sim->Done()) {
-    const SimState before = sim->state();
+    ThrowIfInterrupted();
+    before = sim->state();
     const StepRecord& rec = sim->Step();
+    if (!sim->InvalidState().empty()) break;
     for (RunObserver* o : observers) o->OnStep(before, rec);
     if (progress) progress(static_cast<double>(sim->state().step) / total);
   }
-  for (RunObserver* o : observers) o->OnEnd(sim->state());
+  for (RunObserver* o : observers) o->OnEnd(sim->InvalidState().empty() ? sim->state() : before);
 }
 
 }  // namespace mixsim

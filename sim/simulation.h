@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "controllers/api/controller.h"
@@ -35,8 +36,13 @@ class Simulation {
   void Reset();
   // At the world's end, or, with on_collision: stop, once a state shows a collision
   // (sim/collisions.h): the run ends right after the step that made it.
-  bool Done() const { return state_.step >= world_.Steps() || stopped_at_collision_; }
+  // Or once a step made the state non-finite or impossible (InvalidState()).
+  bool Done() const { return state_.step >= world_.Steps() || stopped_at_collision_ || !invalid_state_.empty(); }
   bool StoppedAtCollision() const { return stopped_at_collision_; }
+  // Empty, or what was wrong with the state the last step made ("hv: speed at t = 1.1 s:
+  // expected a finite speed within ±1000 m/s, got nan m/s"); that state is not to be observed (RunToEnd ends
+  // the run at the state before it).
+  const std::string& InvalidState() const { return invalid_state_; }
   // One control step; returns what was done.
   const StepRecord& Step();
   const SimState& state() const { return state_; }
@@ -57,10 +63,13 @@ class Simulation {
   int preview_steps_ = 1;
   CollisionTracker collisions_;
   bool stopped_at_collision_ = false;
+  std::string invalid_state_;
 };
 
 // Runs the world to its end, calling each observer; `progress` (if set) gets the
-// fraction done after each step.
+// fraction done after each step. A step that makes the state invalid is not observed:
+// the observers end at the state before it. Throws Interrupted (common/interrupt.h)
+// once SIGINT or SIGTERM has arrived.
 void RunToEnd(Simulation* sim, const WorldSpec& world, const std::vector<RunObserver*>& observers,
               const std::function<void(double)>& progress = {});
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/limits.h"
+
 namespace mixsim {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -65,6 +67,9 @@ TrackSpec ReadTrackSpec(const YAML::Node& node, const std::string& path, const Y
   ForEach(r, node, path, "segments", "{straight_m} or {arc_m, radius_m} maps",
           [&](const YAML::Node& n, const std::string& ep) { t.segments.push_back(ReadSegment(n, ep, src)); });
   if (t.segments.empty()) r.Fail("segments", "expected at least one segment, got an empty list");
+  if (t.LengthM() > limits::kMaxTrackLengthM) {
+    r.Fail("segments", "expected a track of at most " + Num(limits::kMaxTrackLengthM) + " m, got " + Num(t.LengthM()));
+  }
   const double end = t.start_s_m + t.LengthM();
   ForEach(r, node, path, "elevation", "{s_m, z_m} maps", [&](const YAML::Node& n, const std::string& ep) {
     const Params ep_params = MapToParams(n, ep, src);

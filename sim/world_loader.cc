@@ -8,8 +8,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sim/track_loader.h"
+#include "common/limits.h"
 #include "common/yaml_params.h"
+#include "sim/track_loader.h"
 
 namespace mixsim {
 namespace {
@@ -20,6 +21,12 @@ std::string Num(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+// A world name names its output directory (results/NAME): one safe path component.
+bool IsSafeName(const std::string& n) {
+  return !n.empty() && n != "." && n != ".." &&
+         n.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") == std::string::npos;
 }
 
 // Reading context: where the document came from (file, base directory, --set keys),
@@ -80,6 +87,10 @@ void ReadPlatoon(const YAML::Node& node, const std::string& path, const Ctx& ctx
     if (!list.IsSequence() || list.size() == 0) {
       r.Fail("avs", "expected a non-empty list of vehicles");
     }
+    if (list.size() > static_cast<size_t>(limits::kMaxVehicles)) {
+      r.Fail("avs", "expected at most " + std::to_string(limits::kMaxVehicles) + " vehicles, got " +
+                        std::to_string(list.size()));
+    }
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string ipath = lpath + "[" + std::to_string(i) + "]";
       const Params vp = MapToParams(list[i], ipath, ctx.src);
@@ -87,14 +98,18 @@ void ReadPlatoon(const YAML::Node& node, const std::string& path, const Ctx& ctx
       vr.Require("p0_m", "the initial position in m");
       w->avs.push_back(ReadVehicle(vr, defaults));
       vr.Finish();
-      if (i > 0 && !(w->avs[i].p0_m < w->avs[i - 1].p0_m)) {
-        vr.Fail("p0_m", "expected a position behind the AV ahead (< " + Num(w->avs[i - 1].p0_m) +
-                            "), got " + Num(w->avs[i].p0_m));
+      if (i > 0 && !(w->avs[i].p0_m <= w->avs[i - 1].p0_m - w->avs[i - 1].length_m)) {
+        vr.Fail("p0_m", "expected a position behind the AV ahead's rear bumper (<= " +
+                            Num(w->avs[i - 1].p0_m - w->avs[i - 1].length_m) + "), got " + Num(w->avs[i].p0_m));
       }
     }
   } else {
-    const int count = static_cast<int>(r.Int("count", 2, 1, 1000));
+    const int count = static_cast<int>(r.Int("count", 2, 1, limits::kMaxVehicles));
     const double spacing = r.PositiveDouble("spacing_m", 1.2 * w->delta_m);
+    if (spacing < defaults.length_m) {
+      r.Fail("spacing_m", "expected a spacing of at least length_m = " + Num(defaults.length_m) +
+                              " (front to front, so the cars do not overlap), got " + Num(spacing));
+    }
     VehicleSpec v = defaults;
     v.p0_m = r.Double("leader_p0_m", 0.0);
     v.v0_mps = r.Double("v0_mps", 0.0, 0.0);
@@ -147,9 +162,9 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
   if (r.Has("limits")) w->hv_limits = ReadHvLimits(node, r, path, ctx);
   r.Finish();
   const VehicleSpec& last = w->avs.back();
-  if (!(w->hv.p0_m < last.p0_m)) {
-    r.Fail("p0_m", "expected a position behind the last AV (< " + Num(last.p0_m) + "), got " +
-                       Num(w->hv.p0_m));
+  if (!(w->hv.p0_m <= last.p0_m - last.length_m)) {
+    r.Fail("p0_m", "expected a position behind the last AV's rear bumper (<= " + Num(last.p0_m - last.length_m) +
+                       "), got " + Num(w->hv.p0_m));
   }
 }
 
@@ -372,9 +387,18 @@ void ReadPlant(const YAML::Node& node, const std::string& path, const Ctx& ctx, 
   // a world between plants without editing it.
   ps.physics_dt_s = pr.PositiveDouble("physics_dt_s", ps.physics_dt_s);
   const double sub = w->dt_s / ps.physics_dt_s;
+  if (sub > static_cast<double>(limits::kMaxPhysicsSubsteps)) {
+    pr.Fail("physics_dt_s", "expected at most " + std::to_string(limits::kMaxPhysicsSubsteps) +
+                                " physics steps per control step (dt_s / physics_dt_s), got " + Num(sub));
+  }
   if (sub < 1.0 - 1e-9 || std::abs(sub - std::round(sub)) > 1e-6) {
     pr.Fail("physics_dt_s", "expected a whole fraction of dt_s = " + Num(w->dt_s) + ", got " +
                                 Num(ps.physics_dt_s));
+  }
+  const double physics_steps = std::round(sub) * static_cast<double>(w->Steps());
+  if (ps.type == "bullet" && physics_steps > static_cast<double>(limits::kMaxPhysicsSteps)) {
+    pr.Fail("physics_dt_s", "expected at most " + std::to_string(limits::kMaxPhysicsSteps) +
+                                " physics steps in the run (duration_s / physics_dt_s), got " + Num(physics_steps));
   }
   if (pr.Has("road")) {
     pr.Use("road");
@@ -406,11 +430,21 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   const Params p = MapToParams(root, "", ctx.src);
   ParamReader r(p);
   w.name = r.String("name", std::filesystem::path(ctx.src.file).stem().string());
+  if (!IsSafeName(w.name)) {
+    const std::string what = "expected a name of letters, digits, '_', '.' and '-' (not . or ..: it names the "
+                             "output directory), got '" + w.name + "'";
+    if (r.Has("name")) r.Fail("name", what);
+    throw ConfigError(SourceMark{ctx.src.file, 0, 0}, "name", what + " from the file name; add a name: key");
+  }
   w.description = r.String("description", "");
   w.dt_s = r.PositiveDouble("dt_s", w.dt_s);
   r.Require("duration_s", "the simulated time in s");
   w.duration_s = r.PositiveDouble("duration_s", 0.0);
   const double steps = w.duration_s / w.dt_s;
+  if (steps > static_cast<double>(limits::kMaxSteps) + 0.5) {
+    r.Fail("duration_s", "expected at most " + std::to_string(limits::kMaxSteps) +
+                             " steps (duration_s / dt_s), got " + Num(steps));
+  }
   if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
     r.Fail("duration_s", "expected a whole multiple of dt_s = " + Num(w.dt_s) + ", got " +
                              Num(w.duration_s));
@@ -492,6 +526,10 @@ WorldSpec ParseWorld(const std::string& text, const std::string& display_name,
 }
 
 WorldSpec LoadWorld(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(SourceMark{path, 0, 0}, "", "cannot read the world file; expected a YAML file, got a directory");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw ConfigError(SourceMark{path, 0, 0}, "",

@@ -86,3 +86,5 @@ mixsim_add_test(idm_driver_type_test SOURCES models/idm/driver_type_test.cc LIBS
 foreach(t correction gap_learned_driver model_file training driver_type)
   mixsim_add_test(gap_learned_${t}_test SOURCES models/gap_learned/${t}_test.cc LIBS mixsim_models)
 endforeach()
+mixsim_add_test(bad_input_cli_test SOURCES app/bad_input_cli_test.cc LIBS mixsim_sim)
+add_dependencies(bad_input_cli_test mixsim)

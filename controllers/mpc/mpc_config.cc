@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "common/limits.h"
+
 namespace mixsim {
 namespace {
 
@@ -24,7 +26,7 @@ const char* ToString(HvPredictionKind p) { return p == HvPredictionKind::kArx ? 
 
 MpcConfig ReadMpcConfig(ParamReader* r) {
   MpcConfig c;
-  c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1));
+  c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1, limits::kMaxHorizonSteps));
   c.q_ref = r->Double("q_ref", c.q_ref, 0.0);
   c.q_follow = r->Double("q_follow", c.q_follow, 0.0);
   // R > 0 keeps the QP strictly convex, so the plan (and the warm start) is unique.
@@ -32,7 +34,7 @@ MpcConfig ReadMpcConfig(ParamReader* r) {
   c.q_dv = r->Double("q_dv", c.q_dv, 0.0);
   c.q_da = r->Double("q_da", c.q_da, 0.0);
   c.slack_weight = r->PositiveDouble("slack_weight", c.slack_weight);
-  c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1));
+  c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1, limits::kMaxHorizonSteps));
   c.slack_tolerance_m = r->Double("slack_tolerance_m", c.slack_tolerance_m, 0.0);
   c.terminal_safe_stop = r->Bool("terminal_safe_stop", c.terminal_safe_stop);
   c.hv_prediction = r->Choice("hv_prediction", "driver", {"driver", "arx"}) == "arx" ? HvPredictionKind::kArx

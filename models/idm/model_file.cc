@@ -161,7 +161,7 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, 
     p.pooled_loss = pr.Double("pooled_loss", 0.0);
     p.coverage_target = pr.Double("coverage_target", 0.94, 0.0, 1.0);
     p.train_coverage_2sigma = pr.Double("train_coverage_2sigma", 0.0, 0.0, 1.0);
-    p.ensemble_members = static_cast<int>(pr.Int("ensemble_members", 100, 1));
+    p.ensemble_members = static_cast<int>(pr.Int("ensemble_members", 100, 1, 10000));
     pr.Use("profile_keys");
     const YAML::Node keys = root["provenance"]["profile_keys"];
     if (!keys.IsSequence()) {

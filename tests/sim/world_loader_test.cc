@@ -35,6 +35,10 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s.replace(at, from.size(), to);
 }
 
+std::string Counted(const std::string& world, const std::string& count_keys) {
+  return Replace(world, "  avs:\n    - {p0_m: 0, v0_mps: 5}\n    - {p0_m: -12, v0_mps: 5}\n", count_keys);
+}
+
 std::string ErrorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
     ParseWorld(text, "w.yaml", ".", sets);
@@ -92,11 +96,11 @@ TEST(WorldLoader, OutOfRange) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2", "duration_s: 2.05")),
             "w.yaml:3:13: duration_s: expected a whole multiple of dt_s = 0.1, got 2.05");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "{p0_m: -12, v0_mps: 5}", "{p0_m: 3, v0_mps: 5}")),
-            "w.yaml:9:14: platoon.avs[1].p0_m: expected a position behind the AV ahead (< 0), got 3");
+            "w.yaml:9:14: platoon.avs[1].p0_m: expected a position behind the AV ahead's rear bumper (<= -4.9), got 3");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "{t_s: 1, v_mps: 5}", "{t_s: 1, v_mps: -5}")),
             "w.yaml:15:23: reference.steps[0].v_mps: expected a number >= 0, got -5");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "p0_m: -24", "p0_m: -5")),
-            "w.yaml:10:12: hv.p0_m: expected a position behind the last AV (< -12), got -5");
+            "w.yaml:10:12: hv.p0_m: expected a position behind the last AV's rear bumper (<= -16.9), got -5");
 }
 
 TEST(WorldLoader, OnCollisionStopsByDefaultOrContinues) {
@@ -245,6 +249,86 @@ TEST(WorldLoader, BundledWorldsAreValid) {
     const std::string path = std::string(MIXSIM_SOURCE_DIR) + "/worlds/" + name + ".yaml";
     EXPECT_NO_THROW(LoadWorld(path)) << path;
   }
+}
+
+// Anything whose cost is a product of user numbers has a limit (common/limits.h).
+TEST(WorldLoader, RejectsUnboundedWork) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2", "duration_s: 1e7")),
+            "w.yaml:3:13: duration_s: expected at most 10000000 steps (duration_s / dt_s), got 1e+08");
+  EXPECT_EQ(ErrorOf(kWorld, {"duration_s=1e300"}),
+            "--set duration_s: duration_s: expected at most 10000000 steps (duration_s / dt_s), got 1e+301");
+  EXPECT_EQ(ErrorOf(kWorld, {"plant.physics_dt_s=1e-6"}),
+            "--set plant.physics_dt_s: plant.physics_dt_s: expected at most 1000 physics steps per control step "
+            "(dt_s / physics_dt_s), got 100000");
+  EXPECT_EQ(ErrorOf(kWorld, {"duration_s=1e6", "plant.type=bullet", "plant.physics_dt_s=0.0001"}),
+            "--set plant.physics_dt_s: plant.physics_dt_s: expected at most 100000000 physics steps in the run "
+            "(duration_s / physics_dt_s), got 1e+10");
+  EXPECT_EQ(ErrorOf(Counted(kWorld, "  count: 1001\n")),
+            "w.yaml:7:10: platoon.count: expected an integer in [1, 1000], got 1001");
+}
+
+// A world name becomes results/NAME only once it is one safe path component.
+TEST(WorldLoader, RejectsANameThatIsNotOnePathComponent) {
+  const std::string what = "expected a name of letters, digits, '_', '.' and '-' (not . or ..: it names the "
+                           "output directory), got ";
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "name: tiny", "name: ../../evil")), "w.yaml:1:7: name: " + what + "'../../evil'");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "name: tiny", "name: \"\"")), "w.yaml:1:7: name: " + what + "''");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "name: tiny", "name: ..")), "w.yaml:1:7: name: " + what + "'..'");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "name: tiny", "name: a/b")), "w.yaml:1:7: name: " + what + "'a/b'");
+  EXPECT_EQ(ParseWorld(Replace(kWorld, "name: tiny", "name: run-1.v2_a"), "w.yaml", ".").output.dir, "results/run-1.v2_a");
+}
+
+// A --set is blamed for what it does wrong, never the world file.
+TEST(WorldLoader, BlamesTheSetForABadOverride) {
+  EXPECT_EQ(ErrorOf(kWorld, {"dt_s.x=1"}), "--set dt_s.x=1: dt_s.x: expected a map at 'dt_s' to set 'x' in, got a scalar");
+  EXPECT_EQ(ErrorOf(kWorld, {"platoon.avs.x=1"}),
+            "--set platoon.avs.x=1: platoon.avs.x: expected a list index at 'platoon.avs', got 'x'");
+  EXPECT_EQ(ErrorOf(kWorld, {"platoon..delta_m=5"}),
+            "--set platoon..delta_m=5: platoon..delta_m: expected a key path of non-empty names joined by '.', got "
+            "'platoon..delta_m'");
+  EXPECT_EQ(ErrorOf(kWorld, {"foo.bar=1"}),
+            "--set foo.bar: foo: unknown key; expected one of name, description, dt_s, duration_s, seed, on_collision, "
+            "platoon, hv, reference, controller, plant, output, paper, got 'foo'");
+}
+
+TEST(WorldLoader, NamesATypoInsteadOfTheMissingKey) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2", "duraton_s: 2")),
+            "w.yaml:3:1: duraton_s: unknown key 'duraton_s'; did you mean duration_s?");
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "delta_m: 10", "delta_n: 10")),
+            "w.yaml:5:3: platoon.delta_n: unknown key; expected one of delta_m, length_m, limits, avs, count, avs, "
+            "got 'delta_n'; did you mean delta_m?");
+}
+
+TEST(WorldLoader, InputFilesAreCheckedAtTheKeyThatNamesThem) {
+  const std::string csv = Replace(kWorld, "  type: steps\n  initial_mps: 10\n  steps:\n    - {t_s: 1, v_mps: 5}\n",
+                                  "  type: csv\n  file: no_such.csv\n");
+  EXPECT_EQ(ErrorOf(csv), "w.yaml:12:9: reference.file: expected an existing file, got no such file 'no_such.csv'");
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "world_loader_dir.csv";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(ErrorOf(Replace(csv, "no_such.csv", dir.string())),
+            "w.yaml:12:9: reference.file: expected a file, got the directory '" + dir.string() + "'");
+  EXPECT_EQ(ErrorOf(kWorld, {"hv.driver={type: idm, model: missing.yaml}"}),
+            "--set hv.driver: hv.driver.model: expected an existing file, got no such file 'missing.yaml'");
+}
+
+TEST(WorldLoader, ADirectoryIsNotAWorldFile) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "world_loader_dir.yaml";
+  std::filesystem::create_directories(dir);
+  try {
+    LoadWorld(dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": cannot read the world file; expected a YAML file, got a directory");
+  }
+}
+
+// Cars that overlap at t = 0 are an error, not a collision at the first step.
+TEST(WorldLoader, RejectsVehiclesOverlappingAtTheStart) {
+  EXPECT_EQ(ErrorOf(Replace(kWorld, "{p0_m: -12, v0_mps: 5}", "{p0_m: -4, v0_mps: 5}")),
+            "w.yaml:9:14: platoon.avs[1].p0_m: expected a position behind the AV ahead's rear bumper (<= -4.9), got -4");
+  EXPECT_EQ(ErrorOf(Counted(kWorld, "  count: 3\n  spacing_m: 3\n")),
+            "w.yaml:8:14: platoon.spacing_m: expected a spacing of at least length_m = 4.9 (front to "
+            "front, so the cars do not overlap), got 3");
 }
 
 }  // namespace
