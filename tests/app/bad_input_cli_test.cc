@@ -115,7 +115,7 @@ TEST_F(BadInput, ExtraParamsForAnUnknownControllerIsAnError) {
   std::ofstream(world_) << text;
   const Result r = Mixsim("run " + world_ + " --quiet --out " + Path("o"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.out, world_ + ":9:17: controller.extra_params.nominal_mcp: unknown controller; expected the name of a "
+  EXPECT_EQ(r.out, world_ + ":9:31: controller.extra_params.nominal_mcp: unknown controller; expected the name of a "
                             "controller plugin, got 'nominal_mcp' (no mixsim_controller_nominal_mcp.so on the plugin path)\n");
   EXPECT_EQ(Leftovers(), std::vector<std::string>{});
 }

@@ -134,7 +134,7 @@ TEST_F(Cli, ExistingOutputNeedsForce) {
 TEST_F(Cli, CompareWritesEachRunAndTheReport) {
   std::string text = kAccWorld;
   text.replace(text.find("{name: acc}"), 11,
-               "{name: acc, params: {k_ref: 0.5}, extra_params: {acc2: {k_ref: 0.9}}}");
+               "{name: acc, params: {k_ref: 0.5}, extra_params: {nominal_mpc: {horizon_steps: 5}}}");
   const std::string w = World("w.yaml", text);
   // acc2 does not exist: the comparison fails before running anything.
   const Result bad = Mixsim("compare " + w + " --controllers acc,acc2 --out " + (dir_ / "c").string());
@@ -156,7 +156,7 @@ TEST_F(Cli, ParameterErrorFromAPluginSurvivesItsUnloading) {
   const std::string w = World("w.yaml", text);
   const Result r = Mixsim("compare " + w + " --controllers nominal_mpc --out " + (dir_ / "c").string());
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_EQ(r.out, w + ":7:57: controller.params.horizon_steps: expected an integer >= 1, got 0\n");
+  EXPECT_EQ(r.out, w + ":7:57: controller.params.horizon_steps: expected an integer in [1, 200], got 0\n");
 }
 
 TEST_F(Cli, ValidateChecksWithoutRunning) {

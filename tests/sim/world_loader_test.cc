@@ -141,7 +141,7 @@ TEST(WorldLoader, BadPluginName) {
 
 TEST(WorldLoader, MissingFiles) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "type: steps", "type: csv\n  file: nope.csv")),
-            "nope.csv: cannot read the file");
+            "w.yaml:13:9: reference.file: expected an existing file, got no such file 'nope.csv'");
   try {
     LoadWorld("/nonexistent/world.yaml");
     FAIL();
@@ -295,18 +295,18 @@ TEST(WorldLoader, NamesATypoInsteadOfTheMissingKey) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "duration_s: 2", "duraton_s: 2")),
             "w.yaml:3:1: duraton_s: unknown key 'duraton_s'; did you mean duration_s?");
   EXPECT_EQ(ErrorOf(Replace(kWorld, "delta_m: 10", "delta_n: 10")),
-            "w.yaml:5:3: platoon.delta_n: unknown key; expected one of delta_m, length_m, limits, avs, count, avs, "
+            "w.yaml:5:3: platoon.delta_n: unknown key; expected one of delta_m, length_m, limits, avs, count, "
             "got 'delta_n'; did you mean delta_m?");
 }
 
 TEST(WorldLoader, InputFilesAreCheckedAtTheKeyThatNamesThem) {
   const std::string csv = Replace(kWorld, "  type: steps\n  initial_mps: 10\n  steps:\n    - {t_s: 1, v_mps: 5}\n",
                                   "  type: csv\n  file: no_such.csv\n");
-  EXPECT_EQ(ErrorOf(csv), "w.yaml:12:9: reference.file: expected an existing file, got no such file 'no_such.csv'");
+  EXPECT_EQ(ErrorOf(csv), "w.yaml:13:9: reference.file: expected an existing file, got no such file 'no_such.csv'");
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "world_loader_dir.csv";
   std::filesystem::create_directories(dir);
   EXPECT_EQ(ErrorOf(Replace(csv, "no_such.csv", dir.string())),
-            "w.yaml:12:9: reference.file: expected a file, got the directory '" + dir.string() + "'");
+            "w.yaml:13:9: reference.file: expected a file, got the directory '" + dir.string() + "'");
   EXPECT_EQ(ErrorOf(kWorld, {"hv.driver={type: idm, model: missing.yaml}"}),
             "--set hv.driver: hv.driver.model: expected an existing file, got no such file 'missing.yaml'");
 }

@@ -62,7 +62,7 @@ TEST(NominalMpcParams, ReadsEveryKey) {
 
 TEST(NominalMpcParams, ExactErrorMessages) {
   EXPECT_EQ(CreateError(MakeParams({{"horizon_steps", {"0"}}})),
-            "w.yaml:8:5: controller.params.horizon_steps: expected an integer >= 1, got 0");
+            "w.yaml:8:5: controller.params.horizon_steps: expected an integer in [1, 200], got 0");
   EXPECT_EQ(CreateError(MakeParams({{"horizon_steps", {"six"}}})),
             "w.yaml:8:5: controller.params.horizon_steps: expected an integer >= 1, got 'six'");
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
@@ -77,7 +77,7 @@ TEST(NominalMpcParams, ExactErrorMessages) {
   EXPECT_EQ(CreateError(MakeParams({{"slack_weight", {"0"}}})),
             "w.yaml:8:5: controller.params.slack_weight: expected a number > 0, got 0");
   EXPECT_EQ(CreateError(MakeParams({{"gap_from_step", {"0"}}})),
-            "w.yaml:8:5: controller.params.gap_from_step: expected an integer >= 1, got 0");
+            "w.yaml:8:5: controller.params.gap_from_step: expected an integer in [1, 200], got 0");
   EXPECT_EQ(CreateError(MakeParams({{"max_iter", {"0"}}})),
             "w.yaml:8:5: controller.params.max_iter: expected an integer in [1, 100000], got 0");
   EXPECT_EQ(CreateError(MakeParams({{"arx_c", {"1", "2", "3"}}})),
