@@ -269,7 +269,7 @@ plant:
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(),
                  "w.yaml:10:28: plant.road.frictoin: unknown key; expected one of grade_percent, friction, track, got "
-                 "'frictoin'");
+                 "'frictoin'; did you mean friction?");
   }
   std::string fixed = kWorld;
   fixed.replace(fixed.find("frictoin"), 8, "friction");

@@ -67,7 +67,7 @@ TEST(Acc, ExactParameterErrors) {
             "w.yaml:5:20: controller.params.time_gap_s: expected a number >= 0, got -1");
   EXPECT_EQ(ErrorOf([] { ReadAccConfig(TwoAvs(), ParamsOf({ScalarParam("time_gap", "1", 6)})); }),
             "w.yaml:6:5: controller.params.time_gap: unknown key; expected one of time_gap_s, "
-            "standstill_m, k_gap, k_speed, k_ref, got 'time_gap'");
+            "standstill_m, k_gap, k_speed, k_ref, got 'time_gap'; did you mean time_gap_s?");
 }
 
 TEST(Acc, ResetThenStepGivesTheSameCommand) {

@@ -64,7 +64,7 @@ TEST(NominalMpcParams, ExactErrorMessages) {
   EXPECT_EQ(CreateError(MakeParams({{"horizon_steps", {"0"}}})),
             "w.yaml:8:5: controller.params.horizon_steps: expected an integer in [1, 200], got 0");
   EXPECT_EQ(CreateError(MakeParams({{"horizon_steps", {"six"}}})),
-            "w.yaml:8:5: controller.params.horizon_steps: expected an integer >= 1, got 'six'");
+            "w.yaml:8:5: controller.params.horizon_steps: expected an integer in [1, 200], got 'six'");
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
             "w.yaml:8:3: controller.params.horizon: unknown key; expected one of horizon_steps, q_ref, "
             "q_follow, r_acc, q_dv, q_da, slack_weight, gap_from_step, slack_tolerance_m, terminal_safe_stop, "

@@ -72,7 +72,7 @@ TEST(GapLearnedModelFile, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(ErrorOf(Replace(good, "format: mixsim-gap-learned-model", "format: mixsim-human-model")),
             "m.yaml:5:9: format: expected 'mixsim-gap-learned-model', got 'mixsim-human-model'");
   EXPECT_EQ(ErrorOf(Replace(good, "correction:", "corrections:")),
-            "m.yaml:5:1: correction: missing key; expected the 'correction' map");
+            "m.yaml:23:1: corrections: unknown key 'corrections'; did you mean correction?");
   EXPECT_EQ(ErrorOf(Replace(good, "weights_mps2: [0.30000000000000004, ", "weights_mps2: [")),
             "m.yaml:25:17: correction.weights_mps2: expected a list of 3 numbers, got 2");
   EXPECT_EQ(ErrorOf(Replace(good, "gap_width_m: 8", "gap_width_m: 0")),
@@ -88,7 +88,7 @@ TEST(GapLearnedModelFile, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(ErrorOf(Replace(good, "  training: {", "  training: {ridges: 3, ")),
             "m.yaml:28:14: correction.training.ridges: unknown key; expected one of iterations, speed_gain_per_s, "
             "gap_gain_per_s2, ridge, speed_gain_grid, gap_gain_grid, ridge_grid, inner_loo_loss, inner_loo_loss_zero, "
-            "got 'ridges'");
+            "got 'ridges'; did you mean ridge?");
 }
 
 }  // namespace

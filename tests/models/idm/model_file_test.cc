@@ -68,7 +68,7 @@ TEST(HumanModelFile, ErrorsSayWhereAndWhat) {
   EXPECT_EQ(ErrorOf(Replace(good, "  ZH: {v0_mps: 31.03, ", "  ZH: {")),
             "m.yaml:11:7: profiles.ZH.v0_mps: missing key; expected the desired speed in m/s");
   EXPECT_EQ(ErrorOf(Replace(good, "stochastic:", "stochastics:")),
-            "m.yaml:5:1: stochastic: missing key; expected the 'stochastic' map");
+            "m.yaml:12:1: stochastics: unknown key 'stochastics'; did you mean stochastic?");
   EXPECT_EQ(ErrorOf(Replace(good, "ou_theta_s: 4", "ou_theta_s: four")),
             "m.yaml:12:26: stochastic.ou_theta_s: expected a number > 0, got 'four'");
 }
