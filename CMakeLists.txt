@@ -14,6 +14,7 @@ option(MIXSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIXSIM_BUILD_BENCH "Build the benchmark programs under bench/" ON)
 option(MIXSIM_WERROR "Treat compiler warnings as errors" OFF)
 option(MIXSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MIXSIM_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; everything under ASan+UBSan)" OFF)
 
 # Executables in bin/, controller plugins in lib/mixsim/plugins/: the same relative
 # layout in the build tree and in an install, so the loader finds plugins from the
@@ -39,6 +40,15 @@ if(MIXSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(MIXSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MIXSIM_FUZZ needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -Wno-unknown-warning-option)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MixsimDeps)
 include(MixsimHelpers)
@@ -56,6 +66,9 @@ if(MIXSIM_BUILD_TESTS)
 endif()
 if(MIXSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MIXSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(GNUInstallDirs)

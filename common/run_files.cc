@@ -58,6 +58,15 @@ Json ParseJson(const std::string& text, const std::string& source) {
     const std::string what = e.what();
     const size_t colon = what.find("syntax error");
     throw ConfigError(at, "", "expected JSON, got a " + (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const Json::out_of_range& e) {
+    // A number beyond double's range (found by fuzz/comparison_fuzz.cc): located at the
+    // number the message quotes.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    throw ConfigError(MarkAt(text, source, at == std::string::npos ? 0 : at), "",
+                      "expected JSON with finite numbers, got '" + number + "', beyond the range of a double");
   }
 }
 

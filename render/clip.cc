@@ -75,6 +75,8 @@ ClipStats RenderClip(const RunLog& log, const std::string& path, const ClipOptio
       std::condition_variable& cv;
       bool& done;
       std::thread& worker;
+      // Spelled out: clang 14 (the fuzz preset) has no parenthesised aggregate init.
+      Join(std::mutex& m, std::condition_variable& c, bool& d, std::thread& w) : mu(m), cv(c), done(d), worker(w) {}
       ~Join() {
         {
           std::lock_guard lock(mu);

@@ -12,6 +12,8 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev libcli11-dev libnlopt-cxx-dev
   # run files (JSON)
   nlohmann-json3-dev
+  # fuzz targets (issue 12): clang 14 with libFuzzer and the sanitizer runtimes
+  clang-14 libclang-rt-14-dev llvm-14
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # physics plant

@@ -1,6 +1,11 @@
 #include "sim/simulation.h"
 
 #include <chrono>
+#include <cmath>
+#include <exception>
+#include <string>
+
+#include "common/format.h"
 
 namespace mixsim {
 
@@ -54,6 +59,38 @@ void Simulation::Observe() {
   }
 }
 
+void Simulation::Fault(const std::string& why) const {
+  throw ControllerFault("controller '" + world_.controller.name + "' failed at t = " +
+                        FormatFixed(state_.t_s, 2) + " s (step " + std::to_string(state_.step) + "): " + why);
+}
+
+// The plugin call site (issue 12, fault injection): what a plugin throws and a command
+// that is not a finite number per AV stop the run with a ControllerFault; commands
+// outside the limits are clamped by the plant, and trajectory.csv logs both the command
+// (_a_cmd_mps2) and what was realised (_a_mps2).
+void Simulation::CallController() {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    controller_->Step(obs_, &cmd_, &record_.diagnostics);
+  } catch (const std::exception& e) {
+    Fault(std::string("it threw: ") + e.what());
+  } catch (...) {
+    Fault("it threw something that is not a std::exception");
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  record_.controller_time_s = std::chrono::duration<double>(t1 - t0).count();
+  if (static_cast<int>(cmd_.av_a_mps2.size()) != world_.NumAvs()) {
+    Fault("it returned " + std::to_string(cmd_.av_a_mps2.size()) + " accelerations for " +
+          std::to_string(world_.NumAvs()) + " AVs");
+  }
+  for (std::size_t i = 0; i < cmd_.av_a_mps2.size(); ++i) {
+    if (!std::isfinite(cmd_.av_a_mps2[i])) {
+      Fault("it returned a non-finite acceleration for av" + std::to_string(i + 1) + " (" +
+            std::to_string(cmd_.av_a_mps2[i]) + ")");
+    }
+  }
+}
+
 const StepRecord& Simulation::Step() {
   Observe();
   record_.step = state_.step;
@@ -61,16 +98,7 @@ const StepRecord& Simulation::Step() {
   record_.v_ref_mps = world_.reference.profile.At(state_.t_s);
   record_.diagnostics = Diagnostics{};
   cmd_.av_a_mps2.assign(world_.NumAvs(), 0.0);
-  const auto t0 = std::chrono::steady_clock::now();
-  controller_->Step(obs_, &cmd_, &record_.diagnostics);
-  const auto t1 = std::chrono::steady_clock::now();
-  record_.controller_time_s = std::chrono::duration<double>(t1 - t0).count();
-  if (static_cast<int>(cmd_.av_a_mps2.size()) != world_.NumAvs()) {
-    // A broken plugin is an internal error, not bad input: stop loudly.
-    throw std::logic_error("controller '" + world_.controller.name + "' returned " +
-                           std::to_string(cmd_.av_a_mps2.size()) + " accelerations for " +
-                           std::to_string(world_.NumAvs()) + " AVs");
-  }
+  CallController();
   // The driver reacts to what it sees at t_k, before anything moves.
   const DesiredMotion hv = driver_->Step(Perceive(), &state_.driver);
   plant_->Advance(cmd_, hv, &state_, &record_.command);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "controllers/api/controller.h"
@@ -13,6 +14,15 @@
 #include "sim/world_spec.h"
 
 namespace mixsim {
+
+// A controller plugin that broke its contract during a step: it threw, or returned a
+// non-finite acceleration. what(): "controller 'NAME' failed at t = T s (step K): WHY".
+// The run stops; the host process is not harmed (a plugin calling abort() or crashing
+// still ends the process: plugins run in-process, docs/reliability.md).
+class ControllerFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // Something that watches a run (logger, metrics, renderer). It only reads.
 class RunObserver {
@@ -37,12 +47,14 @@ class Simulation {
   // (sim/collisions.h): the run ends right after the step that made it.
   bool Done() const { return state_.step >= world_.Steps() || stopped_at_collision_; }
   bool StoppedAtCollision() const { return stopped_at_collision_; }
-  // One control step; returns what was done.
+  // One control step; returns what was done. Throws ControllerFault (above).
   const StepRecord& Step();
   const SimState& state() const { return state_; }
 
  private:
   void Observe();
+  void CallController();
+  [[noreturn]] void Fault(const std::string& why) const;
   // What the HV's driver sees at t_k: its speed, the last AV and the gap to it.
   DriverInput Perceive() const;
 

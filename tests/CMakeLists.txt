@@ -86,3 +86,11 @@ mixsim_add_test(idm_driver_type_test SOURCES models/idm/driver_type_test.cc LIBS
 foreach(t correction gap_learned_driver model_file training driver_type)
   mixsim_add_test(gap_learned_${t}_test SOURCES models/gap_learned/${t}_test.cc LIBS mixsim_models)
 endforeach()
+# Fault injection (issue 12): a plugin that misbehaves on cue, in the test plugin directory.
+add_library(mixsim_controller_fault_test MODULE sim/plugins/fault_test.cc)
+target_link_libraries(mixsim_controller_fault_test PRIVATE mixsim_controller_api)
+set_target_properties(mixsim_controller_fault_test PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${MIXSIM_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+mixsim_add_test(fault_injection_test SOURCES sim/fault_injection_test.cc LIBS mixsim_sim)
+add_dependencies(fault_injection_test mixsim_controller_fault_test)
+target_compile_definitions(fault_injection_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")

@@ -83,5 +83,14 @@ TEST(RunFiles, ComparisonControllersKeepTheFileOrder) {
             0u);
 }
 
+// Found by fuzz/comparison_fuzz.cc: nlohmann-json throws out_of_range, not parse_error,
+// for a number beyond a double; it escaped as an internal error.
+TEST(RunFiles, NumbersBeyondADoubleAreLocated) {
+  EXPECT_EQ(ErrorOf([] { ComparisonControllers("{\n  \"a\": {\"x\": 1.7E159820104}}"); }),
+            "comparison.json:2:14: expected JSON with finite numbers, got '1.7E159820104', beyond the range of a double");
+  EXPECT_EQ(ErrorOf([] { ParseManifest("{\"seed\": -1e400}"); }),
+            "manifest.json:1:10: expected JSON with finite numbers, got '-1e400', beyond the range of a double");
+}
+
 }  // namespace
 }  // namespace mixsim::run_files

@@ -1,0 +1,9 @@
+// The idm driver's human model file (models/idm/model_file.h).
+#include "common/error.h"
+#include "fuzz/fuzz_util.h"
+#include "models/idm/model_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  MIXSIM_FUZZ_EXPECT_CONFIG_ERROR(mixsim::HumanModelFromYaml(mixsim::fuzz::AsText(data, size), "model.yaml"));
+  return 0;
+}
