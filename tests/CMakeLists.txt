@@ -88,3 +88,11 @@ foreach(t correction gap_learned_driver model_file training driver_type)
 endforeach()
 mixsim_add_test(bad_input_cli_test SOURCES app/bad_input_cli_test.cc LIBS mixsim_sim)
 add_dependencies(bad_input_cli_test mixsim)
+# Fault injection (issue 12): a plugin that misbehaves on cue, in the test plugin directory.
+add_library(mixsim_controller_fault_test MODULE sim/plugins/fault_test.cc)
+target_link_libraries(mixsim_controller_fault_test PRIVATE mixsim_controller_api)
+set_target_properties(mixsim_controller_fault_test PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${MIXSIM_TEST_PLUGIN_DIR} CXX_VISIBILITY_PRESET hidden)
+mixsim_add_test(fault_injection_test SOURCES sim/fault_injection_test.cc LIBS mixsim_sim)
+add_dependencies(fault_injection_test mixsim_controller_fault_test)
+target_compile_definitions(fault_injection_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
