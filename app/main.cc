@@ -10,6 +10,7 @@
 #include "app/command.h"
 #include "common/error.h"
 #include "common/interrupt.h"
+#include "sim/simulation.h"
 #include "sim/output.h"
 
 namespace mixsim {
@@ -43,14 +44,22 @@ int Main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
-  InstallInterruptHandlers();
   try {
     for (size_t i = 0; i < commands.size(); ++i) {
-      if (*subcommands[i]) return commands[i]->Run();
+      if (!*subcommands[i]) continue;
+      // Only the commands whose loops check for a signal take it over; the others
+      // (train, evaluate, plot, validate) keep the default: the first Ctrl-C ends them.
+      const std::string name = subcommands[i]->get_name();
+      if (name == "run" || name == "render" || name == "compare") InstallInterruptHandlers();
+      return commands[i]->Run();
     }
   } catch (const ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const ControllerFault& e) {
+    // A plugin that threw or returned a non-finite command: the run stopped there.
+    std::cerr << "mixsim: " << e.what() << "\n";
+    return 4;
   } catch (const Interrupted& e) {
     // Thrown by the loops once the signal arrived; the unwinding removed the temporaries.
     std::cerr << "mixsim: " << e.what() << "\n";

@@ -12,6 +12,9 @@
 // the driver's acceleration disturbance (an Ornstein-Uhlenbeck process, sigma, theta)
 // integrated twice, open loop: Sigma_i = sigma^2 T^4 sum_l sum_m w_l w_m rho^|l-m|,
 // w_l = i - 1 - l, rho = exp(-T / theta), the analogue of (17e) for this disturbance.
+// Not modelled: the HV's jerk limit (hv.limits.jerk_max_mps3; the plants rate-limit the
+// HV's acceleration): while it binds, in the first second of hard braking, the
+// prediction has the HV brake up to ~0.1 m sooner than it can.
 #pragma once
 
 #include <memory>

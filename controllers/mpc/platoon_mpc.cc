@@ -88,7 +88,13 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
   cmd->av_a_mps2.assign(ctx_.num_avs, 0.0);
   try {
     std::string why;
-    if (!ObservationUsable(obs, &why)) {
+    const bool usable = ObservationUsable(obs, &why);
+    // Every step the copy of the driver sees what the human sees, so it keeps up.
+    if (predictor_ && obs.av_p_m.size() == static_cast<size_t>(ctx_.num_avs) &&
+        obs.av_v_mps.size() == obs.av_p_m.size()) {
+      predictor_->Observe(obs);
+    }
+    if (!usable) {
       // Without one position and speed per AV no law can act: zeros, and say why.
       diag->status = SolveStatus::kFailed;
       diag->fallback_used = true;
@@ -100,7 +106,6 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
     }
     const HvCorrection* used = &hv;
     if (predictor_) {
-      predictor_->Observe(obs);  // every step, so the copy of the driver keeps up
       driver_hv_.quantile = hv.quantile;
       predictor_->Predict(obs, NominalLastAvAccel(), &driver_hv_.driver);
       used = &driver_hv_;
@@ -219,10 +224,11 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
     }
   }
   qp_.Rollout(obs, hv, &x);
+  const std::vector<double> var = qp_.HvVariance(hv);
   for (int i = qp_.gap_from(); i <= n; ++i) {
     const double gap = x[qp_.pos(na - 1, i)] - qp_.HvPositionAt(x, hv, i);
     double& s = x[qp_.slack(i)];
-    s = std::max(s, qp_.HvGapBound(hv, i) - gap);
+    s = std::max(s, qp_.HvGapBound(hv, var, i) - gap);
   }
   std::copy(x.begin(), condensed_ ? x.begin() + nz : x.end(), start->begin());
 }
@@ -261,7 +267,7 @@ void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) 
     // The slack the plan needs, from the rolled-out states rather than Ipopt's s_i,
     // which an interior point leaves slightly positive.
     const double gap = x[qp_.pos(na - 1, i)] - p.hv_p_mean_m[i - 1];
-    p.hv_gap_shortfall_m[i - 1] = std::max(0.0, qp_.HvGapBound(hv, i) - gap);
+    p.hv_gap_shortfall_m[i - 1] = std::max(0.0, qp_.HvGapBound(hv, p.hv_p_var_m2, i) - gap);
   }
   has_plan_ = true;
   plan_age_ = 0;
@@ -273,12 +279,14 @@ void PlatoonMpc::ApplyFallback(const Observation& obs, Command* cmd, Diagnostics
   if (has_plan_) ++plan_age_;
   std::string note;
   bool from_plan = false;
-  if (has_plan_ && qp_.has_terminal_rows()) {
-    // The plan continued by full braking keeps every hard constraint (README).
+  if (has_plan_ && qp_.has_terminal_rows() && plan_age_ < n) {
+    // The plan's next step, applied while the plan continued by full braking keeps every
+    // hard constraint (README); once the plan is used up the gap-keeping law, which
+    // watches the human, takes over rather than braking the platoon to a stop.
     const std::vector<double> a = ShiftedPlanThenBraking(ctx_, obs, plan_.accel_mps2, n, plan_age_);
     if (PlanStillFeasible(ctx_, cfg_, obs, a, n, 0)) {
       for (int av = 0; av < ctx_.num_avs; ++av) cmd->av_a_mps2[av] = a[av * n];
-      note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps, then full braking";
+      note = "fallback: previous plan shifted by " + std::to_string(plan_age_) + " steps";
       from_plan = true;
     }
   } else if (has_plan_ && PlanStillFeasible(ctx_, cfg_, obs, plan_.accel_mps2, n, plan_age_)) {

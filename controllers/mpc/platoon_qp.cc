@@ -65,8 +65,7 @@ std::vector<double> PlatoonQp::HvVariance(const HvCorrection& hv) const {
   return var;
 }
 
-double PlatoonQp::HvGapBound(const HvCorrection& hv, int i) const {
-  const std::vector<double> var = HvVariance(hv);
+double PlatoonQp::HvGapBound(const HvCorrection& hv, const std::vector<double>& var, int i) const {
   return ctx_.delta_m + hv.quantile * std::sqrt(var[i - 1]);
 }
 

@@ -72,7 +72,8 @@ class PlatoonQp {
   double HvSpeedAt(const std::vector<double>& x, const Observation& obs, const HvCorrection& hv, int i) const;  // i = 0..N-1
   // The right side of (17g) at step i: Delta + Phi^-1(p_def) sqrt(Sigma_i); the
   // shortfall of a plan is this minus p_{N_a,i} - mu_i.
-  double HvGapBound(const HvCorrection& hv, int i) const;
+  // `var` is HvVariance(hv), computed once per step by the caller.
+  double HvGapBound(const HvCorrection& hv, const std::vector<double>& var, int i) const;
   // (17e) Sigma_i, i = 1..N, in either prediction.
   std::vector<double> HvVariance(const HvCorrection& hv) const;
   // Gap rows: AV av-1 to av (av = 1..N_a-1), and last AV to HV, at step i.

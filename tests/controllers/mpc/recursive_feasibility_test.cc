@@ -2,7 +2,7 @@
 // feasibility"), as a property over random states: whenever a solve succeeded, the
 // plan shifted by one step and continued by full braking satisfies every hard
 // constraint of the next step's problem (speed and acceleration bounds, (17f) from
-// gap_from_step, the terminal rows, the leader's hard limit), so that problem is
+// gap_from_step, the terminal rows; the states have no ceiling), so that problem is
 // feasible; and the MPC then solves it.
 #include "tests/controllers/mpc/fixtures.h"
 
