@@ -3,6 +3,8 @@
 # corpus for a bounded time. New inputs go to a scratch directory, never into fuzz/corpus/;
 # a crash, leak, timeout or out-of-memory is saved there and fails the script.
 # Usage: scripts/fuzz.sh [seconds per target (60)] [runs per target (unbounded)] [target...]
+# MIXSIM_FUZZ_SEED fixes libFuzzer's seed (default 1): with a bounded number of runs the
+# inputs tried are then the same on every machine, so CI's verdict is reproducible.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -25,7 +27,7 @@ for t in "${targets[@]}"; do
   case $t in world_loader | *_model) dict=(-dict=fuzz/world.dict) ;; esac
   echo "fuzz: $t for ${seconds}s (runs $runs)"
   if ! build/fuzz/bin/mixsim_fuzz_"$t" "${dict[@]}" -max_total_time="$seconds" -runs="$runs" \
-      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/$t/" \
+      -seed="${MIXSIM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/$t/" \
       "$scratch/$t/corpus" "fuzz/corpus/$t" >"$scratch/$t/log" 2>&1; then
     echo "fuzz: $t FAILED; log and input in $scratch/$t/" >&2
     tail -40 "$scratch/$t/log" >&2

@@ -20,9 +20,11 @@ if [[ ${MIXSIM_SANITIZE_SUITE:-1} != 0 ]]; then
   ctest --preset debug --output-on-failure -j2 -LE "${MIXSIM_SANITIZE_LABELS_EXCLUDE:-slow|osmesa}"
   echo "test.sh: sanitizer suite took $((SECONDS - start)) s"
 fi
+# Each fuzz target from its committed corpus for a fixed number of runs with a fixed seed
+# (reproducible: the same inputs on every machine), at most MIXSIM_FUZZ_SECONDS each.
 fuzz_seconds=${MIXSIM_FUZZ_SECONDS:-60}
 if [[ $fuzz_seconds != 0 ]]; then
   start=$SECONDS
-  bash scripts/fuzz.sh "$fuzz_seconds"
+  bash scripts/fuzz.sh "$fuzz_seconds" "${MIXSIM_FUZZ_RUNS:-20000}"
   echo "test.sh: fuzzing took $((SECONDS - start)) s"
 fi
