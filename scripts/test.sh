@@ -17,7 +17,7 @@ ctest --preset ci --output-on-failure -j2 "$@"
 if [[ ${MIXSIM_SANITIZE_SUITE:-1} != 0 ]]; then
   start=$SECONDS
   bash scripts/build.sh debug
-  ctest --preset debug --output-on-failure -j2 -LE "${MIXSIM_SANITIZE_LABELS_EXCLUDE:-slow|osmesa}"
+  ctest --preset debug --output-on-failure -j2 -LE "${MIXSIM_SANITIZE_LABELS_EXCLUDE:-slow|osmesa|closed_loop}"
   echo "test.sh: sanitizer suite took $((SECONDS - start)) s"
 fi
 # Each fuzz target from its committed corpus for a fixed number of runs with a fixed seed

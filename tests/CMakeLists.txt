@@ -14,7 +14,8 @@ mixsim_add_test(driver_factory_test SOURCES models/driver_factory_test.cc LIBS m
 mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)
 mixsim_add_test(world_loader_test SOURCES sim/world_loader_test.cc LIBS mixsim_sim)
 mixsim_add_test(plugin_loader_test SOURCES sim/plugin_loader_test.cc LIBS mixsim_sim)
-mixsim_add_test(simulation_test SOURCES sim/simulation_test.cc LIBS mixsim_sim)
+# closed_loop: whole shipped worlds run to the end (minutes under the sanitizers, docs/reliability.md).
+mixsim_add_test(simulation_test SOURCES sim/simulation_test.cc LIBS mixsim_sim LABELS closed_loop)
 mixsim_add_test(hv_limits_test SOURCES sim/hv_limits_test.cc LIBS mixsim_sim LABELS slow)
 mixsim_add_test(cli_test SOURCES app/cli_test.cc LIBS mixsim_sim)
 add_dependencies(cli_test mixsim)
@@ -52,11 +53,11 @@ mixsim_add_test(arx_gp_evaluation_test SOURCES models/arx_gp/evaluation_test.cc 
 mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc/gp_mpc_test.cc LIBS mixsim_gp_mpc)
 mixsim_add_test(normal_quantile_test SOURCES controllers/gp_mpc/normal_quantile_test.cc LIBS mixsim_gp_mpc)
 mixsim_add_test(ipopt_qp_solver_test SOURCES controllers/mpc/ipopt_qp_solver_test.cc LIBS ${CMAKE_DL_LIBS})
-mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim)
+mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim LABELS closed_loop)
 mixsim_add_test(drivetrain_test SOURCES sim/drivetrain_test.cc LIBS mixsim_sim)
 mixsim_add_test(bullet_plant_test SOURCES sim/bullet_plant_test.cc LIBS mixsim_sim)
 mixsim_add_test(track_test SOURCES sim/track_test.cc LIBS mixsim_sim)
-mixsim_add_test(track_world_test SOURCES sim/track_world_test.cc LIBS mixsim_sim)
+mixsim_add_test(track_world_test SOURCES sim/track_world_test.cc LIBS mixsim_sim LABELS closed_loop)
 # render/: tests that draw with OSMesa carry the osmesa label (ctest -LE osmesa skips them).
 mixsim_add_test(scene_renderer_test SOURCES render/scene_renderer_test.cc LIBS mixsim_render LABELS osmesa)
 mixsim_add_test(clip_test SOURCES render/clip_test.cc LIBS mixsim_render LABELS osmesa)

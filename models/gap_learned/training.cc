@@ -33,7 +33,7 @@ class RecordingDriver final : public DriverModel, public AccelerationCorrection 
   mutable std::vector<CorrectionFeatures> seen_;  // one per Step since Reset
 };
 
-IdmDriverOptions MeanOptions(const IdmParams& p, const VehicleLimits& limits) {
+IdmDriverOptions MeanOptions(const IdmParams& p, const DriverAccelLimits& limits) {
   IdmDriverOptions o;
   o.params = p;
   o.limits = limits;

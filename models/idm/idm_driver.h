@@ -35,8 +35,10 @@ struct IdmParams {
   double departure_s = 1.0;    // t_go: departure reaction after the leader starts
 };
 
-// The vehicle's acceleration limits: no driver command leaves them.
-struct VehicleLimits {
+// The vehicle's acceleration limits as the driver model holds them: no command leaves them.
+// (Named apart from the controller API's VehicleLimits: two classes of one name in one
+// program are an ODR violation, which a Debug build turned into a_min = 0.)
+struct DriverAccelLimits {
   double a_min_mps2 = -8.0;
   double a_max_mps2 = 4.0;
 };
@@ -61,7 +63,7 @@ class AccelerationCorrection {
 
 struct IdmDriverOptions {
   IdmParams params;
-  VehicleLimits limits;
+  DriverAccelLimits limits;
   bool sample = false;  // add the OU disturbance
   OuParams ou;
   std::uint64_t seed = 1;  // sample mode: the stream restarts from it at every Reset()

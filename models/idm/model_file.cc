@@ -20,11 +20,11 @@ Params Child(const YAML::Node& parent, const std::string& key, const std::string
   return MapToParams(parent[key], path, src);
 }
 
-VehicleLimits ReadLimits(const Params& p) {
+DriverAccelLimits ReadLimits(const Params& p) {
   ParamReader r(p);
   r.Require("a_min_mps2", "the vehicle's braking limit in m/s^2 (< 0)");
   r.Require("a_max_mps2", "the vehicle's acceleration limit in m/s^2 (> 0)");
-  VehicleLimits l;
+  DriverAccelLimits l;
   l.a_min_mps2 = r.Double("a_min_mps2", l.a_min_mps2, -100.0, -1e-9);
   l.a_max_mps2 = r.PositiveDouble("a_max_mps2", l.a_max_mps2);
   r.Finish();

@@ -50,7 +50,7 @@ struct HumanModelProvenance {
 struct HumanModel {
   IdmParams pooled;
   std::map<std::string, IdmParams> profiles;  // by driver initials
-  VehicleLimits limits;
+  DriverAccelLimits limits;
   OuParams ou;
   HumanModelProvenance provenance;
 };

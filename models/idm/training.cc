@@ -104,7 +104,7 @@ std::array<double, kDim> Fit(Problem* pb, double* loss) {
   return full;
 }
 
-IdmDriverOptions MeanOptions(const IdmParams& p, const VehicleLimits& limits) {
+IdmDriverOptions MeanOptions(const IdmParams& p, const DriverAccelLimits& limits) {
   IdmDriverOptions o;
   o.params = p;
   o.limits = limits;

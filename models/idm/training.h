@@ -33,7 +33,7 @@ struct IdmTrainOptions {
   // L + profile_ridge * sum_k ((x_k - pooled_k) / (hi_k - lo_k))^2 over the refitted keys
   // (bounds below). 0 = the plain refit. Chosen by nested leave-one-run-out (docs/hv_model.md).
   double profile_ridge = 2.0;
-  VehicleLimits limits;
+  DriverAccelLimits limits;
   ClosedLoopOptions protocol;
   bool calibrate_ou = true;
   std::vector<double> ou_thetas_s = {1.0, 2.0, 4.0, 8.0};

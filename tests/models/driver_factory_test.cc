@@ -44,8 +44,8 @@ TEST(DriverFactory, ReadsArxGpWithItsModelFile) {
   ASSERT_NE(c.model, nullptr);
   EXPECT_EQ(c.model->arx().c, ArxCoefficients::Paper().c);
   EXPECT_NE(MakeDriver(d, 1), nullptr);
-  const auto& defaults =
-      dynamic_cast<const ArxGpDriverConfig&>(*Read("{type: arx_gp, model: ../models/hv_hitl.yaml}").config);
+  const DriverSpec default_spec = Read("{type: arx_gp, model: ../models/hv_hitl.yaml}");  // owns the config
+  const auto& defaults = dynamic_cast<const ArxGpDriverConfig&>(*default_spec.config);
   EXPECT_EQ(defaults.gp, GpKind::kExact);
   EXPECT_EQ(defaults.mode, GpDriverMode::kMean);
 }

@@ -124,7 +124,7 @@ TEST(IdmDriver, NeverLeavesTheVehicleLimitsNorReverses) {
 // stationary standard deviation and its one-step autocorrelation exp(-dt/theta).
 TEST(IdmDriver, SampleModeIsAnOrnsteinUhlenbeckProcess) {
   IdmDriverOptions o = Options();
-  o.limits = VehicleLimits{-100.0, 100.0};
+  o.limits = DriverAccelLimits{-100.0, 100.0};
   o.sample = true;
   o.ou = OuParams{1.0, 1.5};
   o.seed = 7;
