@@ -37,10 +37,7 @@ controller: {name: acc}
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("mixsim_bad_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = mixsim::testing::FreshTestDir("mixsim_bad_");
     world_ = (dir_ / "w.yaml").string();
     std::ofstream(world_) << kWorld;
   }

@@ -21,10 +21,7 @@ using mixsim::testing::Result;
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("mixsim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = mixsim::testing::FreshTestDir("mixsim_cli_");
   }
   std::string World(const std::string& name, const std::string& text) {
     const fs::path p = dir_ / name;
