@@ -2,7 +2,8 @@
 // options with CLI11 and runs when chosen. main.cc holds only the list of commands.
 // Exit codes (docs/reliability.md): 0 success, 2 bad input (world file, parameters,
 // plugin, arguments, malformed run files: ConfigError), 3 a run stopped at a
-// non-finite or impossible state (its files written), 130 / 143 interrupted by SIGINT /
+// non-finite or impossible state (its files written), 4 a controller fault, 5 a sweep
+// with runs failed or missing (sweep run/resume/gather), 130 / 143 interrupted by SIGINT /
 // SIGTERM (temporaries removed), 1 an internal error.
 #pragma once
 
@@ -31,6 +32,7 @@ std::unique_ptr<CliCommand> MakeCompareCommand();   // app/compare_command.cc
 std::unique_ptr<CliCommand> MakeTrainCommand();     // app/model_cli.cc
 std::unique_ptr<CliCommand> MakeEvaluateCommand();  // app/model_cli.cc
 std::unique_ptr<CliCommand> MakeValidateCommand();  // app/validate_command.cc
+std::unique_ptr<CliCommand> MakeSweepCommand();     // app/sweep_command.cc
 
 // The world argument and the options every world-reading command shares.
 struct WorldArgs {

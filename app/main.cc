@@ -29,6 +29,7 @@ int Main(int argc, char** argv) {
   commands.push_back(MakeTrainCommand());
   commands.push_back(MakeEvaluateCommand());
   commands.push_back(MakeValidateCommand());
+  commands.push_back(MakeSweepCommand());
   std::vector<CLI::App*> subcommands;
   for (const auto& c : commands) subcommands.push_back(c->Register(&app));
 
@@ -50,7 +51,7 @@ int Main(int argc, char** argv) {
       // Only the commands whose loops check for a signal take it over; the others
       // (train, evaluate, plot, validate) keep the default: the first Ctrl-C ends them.
       const std::string name = subcommands[i]->get_name();
-      if (name == "run" || name == "render" || name == "compare") InstallInterruptHandlers();
+      if (name == "run" || name == "render" || name == "compare" || name == "sweep") InstallInterruptHandlers();
       return commands[i]->Run();
     }
   } catch (const ConfigError& e) {

@@ -1,5 +1,5 @@
 # common/: the bottom layer. Errors with source marks, strict parameter reading (from
-# YAML), the one CSV reader, number formatting, SHA-256, and the run files' names and
+# YAML), the one CSV reader, number formatting, SHA-256, the normal quantile, and the run files' names and
 # shared code (run_files: JSON through nlohmann-json). Uses nothing of the project.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mixsim_common STATIC
@@ -11,6 +11,7 @@ add_library(mixsim_common STATIC
   text_file.cc
   interrupt.cc
   sha256.cc
+  normal_quantile.cc
   run_files.cc
 )
 target_include_directories(mixsim_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,5 +16,6 @@ inline constexpr std::int64_t kMaxHorizonSteps = 200;         // controller.para
 inline constexpr double kMaxTrackLengthM = 100'000.0;         // plant.road.track, 100 km
 inline constexpr std::int64_t kMaxClipFrames = 1'000'000;     // a clip's frames (9 h at 30 fps)
 inline constexpr double kMaxSpeedMps = 1000.0;                // a state faster than this stops the run
+inline constexpr std::int64_t kMaxSweepRuns = 1'000'000;      // the runs of one sweep plan
 
 }  // namespace mixsim::limits

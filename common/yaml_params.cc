@@ -162,4 +162,17 @@ void ApplyOverride(YAML::Node root, const std::string& assignment, YamlSource* s
   src->overridden.insert(spelled);
 }
 
+YAML::Node ParseYamlDocument(const std::string& text, const std::string& display_name, const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(SourceMark{display_name, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+  }
+  if (root.IsNull()) {
+    throw ConfigError(SourceMark{display_name, 1, 1}, "", "expected " + what + " (a YAML map), got an empty document");
+  }
+  return root;
+}
+
 }  // namespace mixsim

@@ -27,6 +27,10 @@ SourceMark MarkOf(const YAML::Node& node, const std::string& key_path, const Yam
 // or a key repeats (yaml-cpp keeps the first silently).
 Params MapToParams(const YAML::Node& node, const std::string& key_path, const YamlSource& src);
 
+// Parses a whole YAML document: ConfigError "name:line:col: malformed YAML: ..." for
+// bad syntax, "name:1:1: expected <what> (a YAML map), got an empty document" for none.
+YAML::Node ParseYamlDocument(const std::string& text, const std::string& display_name, const std::string& what);
+
 // Applies `key.path=value` to a parsed document: the value is parsed as YAML (so
 // lists work), intermediate maps are created, numeric parts index sequences.
 // Throws ConfigError for a malformed override.

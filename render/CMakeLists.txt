@@ -8,7 +8,9 @@ add_library(mixsim_render STATIC
   track.cc
   video_encoder.cc
   clip.cc
+  gnuplot.cc
   plots.cc
+  sweep_plots.cc
   html_report.cc
   png_image.cc
 )

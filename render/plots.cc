@@ -1,9 +1,7 @@
 #include "render/plots.h"
 
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +10,7 @@
 
 #include "common/error.h"
 #include "common/run_files.h"
+#include "render/gnuplot.h"
 #include "render/run_log.h"
 
 namespace mixsim::render {
@@ -25,12 +24,6 @@ namespace col = run_files::col;
 std::string VehicleColour(size_t v, size_t n) {
   static const char* av[] = {"#1a4dbf", "#2f8fe8", "#58b4d8", "#7d6bd6", "#3a5f7f"};
   return v + 1 == n ? "#f07f1a" : av[v % 5];
-}
-
-std::string Quote(const std::string& s) {  // a gnuplot single-quoted string
-  std::string o = "'";
-  for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
-  return o + "'";
 }
 
 struct Series {
@@ -56,44 +49,19 @@ std::string Figure(const std::string& png, const std::string& title, const std::
                    const std::vector<Series>& series, double hline, const std::string& hline_title,
                    const std::string& yrange = "") {
   std::ostringstream g;
-  g << "set output " << Quote(png) << "\n";
+  g << "set output " << GnuplotQuote(png) << "\n";
   g << (yrange.empty() ? "set autoscale y\n" : "set yrange " + yrange + "\n");
-  g << "set title " << Quote(title) << "\nset xlabel 'time [s]'\nset ylabel " << Quote(ylabel) << "\n";
+  g << "set title " << GnuplotQuote(title) << "\nset xlabel 'time [s]'\nset ylabel " << GnuplotQuote(ylabel) << "\n";
   g << "plot ";
   for (size_t i = 0; i < series.size(); ++i) {
     const Series& s = series[i];
-    g << (i ? ", \\\n     " : "") << Quote(s.file) << " using "
+    g << (i ? ", \\\n     " : "") << GnuplotQuote(s.file) << " using "
       << (s.using_expr.empty() ? "\"t_s\":\"" + s.column + "\"" : s.using_expr) << (s.points ? " with points pt 7 ps 0.3" : " with lines") << " lw " << s.lw << " lc rgb "
-      << Quote(s.colour) << " dt " << s.dash << " title " << Quote(s.title);
+      << GnuplotQuote(s.colour) << " dt " << s.dash << " title " << GnuplotQuote(s.title);
   }
-  if (hline > 0) g << ", \\\n     " << hline << " with lines lw 1.5 lc rgb '#c00000' dt 2 title " << Quote(hline_title);
+  if (hline > 0) g << ", \\\n     " << hline << " with lines lw 1.5 lc rgb '#c00000' dt 2 title " << GnuplotQuote(hline_title);
   g << "\n";
   return g.str();
-}
-
-void RunGnuplot(const std::string& script, const fs::path& out_dir) {
-  const fs::path file = out_dir / ".plots.gp";
-  std::ofstream(file) << script;
-  const std::string cmd = "gnuplot " + Quote(file.string()) + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) throw std::runtime_error("plots: cannot start gnuplot");
-  std::string out;
-  std::array<char, 4096> buf{};
-  for (size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
-  const int status = pclose(p);
-  fs::remove(file);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("plots: gnuplot failed" +
-                             std::string(WIFEXITED(status) && WEXITSTATUS(status) == 127
-                                             ? " (not installed? apt-get install gnuplot-nox)"
-                                             : "") +
-                             ": " + out);
-  }
-}
-
-std::string Header(const PlotOptions& o) {
-  return "set terminal pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) +
-         " noenhanced font 'DejaVu Sans,11' linewidth 1\nset datafile separator comma\nset grid\nset key outside right top\n";
 }
 
 }  // namespace
@@ -175,14 +143,14 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
     const std::string csv = fs::absolute(fs::path(dir) / runs[r] / rf::kPlanCsv).string();
     Series s = Column(csv, "", "Δ + 2σ, HV one step ahead" + (compare ? " (" + runs[r] + ")" : ""), "#c00000",
                       static_cast<int>(r % 5) + 1);
-    s.using_expr = "1:((strcol(2) eq " + Quote(veh[n - 1]) + " && $3 == 1) ? " + std::to_string(delta) + " + 2 * $5 : NaN)";
+    s.using_expr = "1:((strcol(2) eq " + GnuplotQuote(veh[n - 1]) + " && $3 == 1) ? " + std::to_string(delta) + " + 2 * $5 : NaN)";
     s.lw = 1;
     s.points = true;
     gaps.push_back(s);
   }
   const std::string what = compare ? name + ": controllers compared" : name + (logs.front().controller.empty() ? "" : ", " + logs.front().controller);
   std::vector<std::string> files;
-  std::string script = Header(o);
+  std::string script = GnuplotHeader(o.width_px, o.height_px);
   auto add = [&](const std::string& file, const std::string& title, const std::string& ylabel,
                  const std::vector<Series>& s, double hline, const std::string& yrange = "") {
     files.push_back((out / file).string());
@@ -214,7 +182,7 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
       add("lateral.png", "Offset from the road centreline", "lateral offset [m]", lateral, 0);
     }
   }
-  RunGnuplot(script, out);
+  RunGnuplot(script, out.string());
   return files;
 }
 

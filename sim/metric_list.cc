@@ -79,6 +79,14 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return One(m.time_below_delta_s); };
   add(d);
 
+  // The AV-HV gap alone: what the chance constraint is about (the sweeps' per-step
+  // satisfaction rate is 1 - this / sim_time_s).
+  d = {};
+  d.key = "time_below_delta_av_hv_s", d.label = "time AV-HV below Δ", d.unit = "s", d.decimals = 1;
+  d.in_table = false;
+  d.values = [](const RunMetrics& m) { return One(m.time_below_delta_av_hv_s); };
+  add(d);
+
   // The AV-HV slack the plans needed, over time, next to the time the gaps were below Δ.
   d = {};
   d.key = "slack_integral_m_s", d.label = "slack integral", d.unit = "m·s", d.decimals = 3;

@@ -48,6 +48,7 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   p0_.push_back(s.hv_p_m);
   controller_times_.clear();
   steps_below_delta_ = 0;
+  steps_av_hv_below_delta_ = 0;
   steps_off_road_ = 0;
   if (!s.telemetry.empty()) m_.max_lateral_m.assign(world.NumAvs() + 1, 0.0);
   controller_times_.reserve(static_cast<size_t>(world.Steps()));
@@ -102,6 +103,7 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   if (before.step > 0) SampleAcceleration(before);
   const std::vector<double> g = Gaps(before);
   if (*std::min_element(g.begin(), g.end()) < world_->delta_m) ++steps_below_delta_;
+  if (g.back() < world_->delta_m) ++steps_av_hv_below_delta_;
   controller_times_.push_back(rec.controller_time_s);
   if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;  // solved_with_slack is a success
   if (rec.diagnostics.status == SolveStatus::kSolvedWithSlack) ++m_.slack_steps;
@@ -134,6 +136,7 @@ void MetricsCollector::OnEnd(const SimState& s) {
   m_.controller_time = ComputeTimingStats(controller_times_);
   m_.steps = s.step;
   m_.time_below_delta_s = static_cast<double>(steps_below_delta_) * world_->dt_s;
+  m_.time_below_delta_av_hv_s = static_cast<double>(steps_av_hv_below_delta_) * world_->dt_s;
   m_.off_road_s = static_cast<double>(steps_off_road_) * world_->dt_s;
   m_.sim_time_s = s.t_s;
 }

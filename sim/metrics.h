@@ -24,6 +24,7 @@ struct RunMetrics {
   double min_gap_av_hv_m = 0.0;
   std::vector<double> min_gap_m;   // per consecutive pair, front to back
   double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ
+  double time_below_delta_av_hv_s = 0.0;  // time during which the last AV-HV gap < Δ
   // Σ_k slack_max_m · dt over the steps: how much AV-HV gap slack the plans needed, m·s.
   double slack_integral_m_s = 0.0;
   int slack_steps = 0;  // steps whose status was solved_with_slack
@@ -82,6 +83,7 @@ class MetricsCollector final : public RunObserver {
   bool have_prev_a_ = false;
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
+  std::int64_t steps_av_hv_below_delta_ = 0;
   std::int64_t steps_off_road_ = 0;
 };
 

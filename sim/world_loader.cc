@@ -501,17 +501,7 @@ WorldSpec ParseWorld(const std::string& text, const std::string& display_name,
   Ctx ctx;
   ctx.src.file = display_name;
   ctx.src.base_dir = base_dir;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(SourceMark{display_name, e.mark.line + 1, e.mark.column + 1}, "",
-                      "malformed YAML: " + e.msg);
-  }
-  if (root.IsNull()) {
-    throw ConfigError(SourceMark{display_name, 1, 1}, "",
-                      "expected a world (a YAML map), got an empty document");
-  }
+  YAML::Node root = ParseYamlDocument(text, display_name, "a world");
   for (const std::string& o : overrides) ApplyOverride(root, o, &ctx.src);
   try {
     WorldSpec w = Build(root, ctx);

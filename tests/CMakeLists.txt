@@ -51,7 +51,7 @@ mixsim_add_test(arx_gp_model_file_test SOURCES models/arx_gp/model_file_test.cc 
 mixsim_add_test(arx_gp_driver_test SOURCES models/arx_gp/arx_gp_driver_test.cc LIBS mixsim_models)
 mixsim_add_test(arx_gp_evaluation_test SOURCES models/arx_gp/evaluation_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc/gp_mpc_test.cc LIBS mixsim_gp_mpc)
-mixsim_add_test(normal_quantile_test SOURCES controllers/gp_mpc/normal_quantile_test.cc LIBS mixsim_gp_mpc)
+mixsim_add_test(normal_quantile_test SOURCES common/normal_quantile_test.cc LIBS mixsim_common)
 mixsim_add_test(ipopt_qp_solver_test SOURCES controllers/mpc/ipopt_qp_solver_test.cc LIBS ${CMAKE_DL_LIBS})
 mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim LABELS closed_loop)
 mixsim_add_test(drivetrain_test SOURCES sim/drivetrain_test.cc LIBS mixsim_sim)
@@ -97,3 +97,14 @@ set_target_properties(mixsim_controller_fault_test PROPERTIES PREFIX ""
 mixsim_add_test(fault_injection_test SOURCES sim/fault_injection_test.cc LIBS mixsim_sim)
 add_dependencies(fault_injection_test mixsim_controller_fault_test)
 target_compile_definitions(fault_injection_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
+# Sweeps (issue 13): the sweep file, the statistics, the CLI on the local backend, and on a
+# throw-away one-node Slurm (label slurm; skipped with a message when Slurm is absent).
+foreach(t sweep_spec sweep_stats)
+  mixsim_add_test(${t}_test SOURCES sweep/${t}_test.cc LIBS mixsim_sweep)
+endforeach()
+foreach(t sweep_cli sweep_slurm)
+  mixsim_add_test(${t}_test SOURCES sweep/${t}_test.cc LIBS mixsim_sweep)
+  add_dependencies(${t}_test mixsim mixsim_controller_fault_test)
+  target_compile_definitions(${t}_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
+endforeach()
+set_tests_properties(sweep_slurm_test PROPERTIES LABELS "slurm")

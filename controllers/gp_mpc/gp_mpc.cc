@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/gp_mpc/normal_quantile.h"
+#include "common/normal_quantile.h"
 #include "models/arx_gp/model_file.h"
 
 namespace mixsim {

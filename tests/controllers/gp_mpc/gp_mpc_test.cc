@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "controllers/gp_mpc/normal_quantile.h"
+#include "common/normal_quantile.h"
 
 namespace mixsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "controllers/gp_mpc/normal_quantile.h"
+#include "common/normal_quantile.h"
 
 #include <cmath>
 #include <limits>

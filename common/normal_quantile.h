@@ -1,4 +1,5 @@
-// Φ⁻¹, the standard normal quantile, for the tightening of (14)/(16)/(17g).
+// Φ⁻¹, the standard normal quantile: the GP-MPC tightening of (14)/(16)/(17g), the
+// sweeps' confidence intervals.
 #pragma once
 
 namespace mixsim {

@@ -1,0 +1,20 @@
+// `mixsim sweep gather DIR`: every run's metrics in one table and their statistics
+// (docs/sweeps.md, "Gather"), written to DIR/summary/ as one atomic directory:
+// runs.csv, summary.json, summary.md, missing.txt (when a run is not complete) and
+// plots/.
+#pragma once
+
+#include <string>
+
+namespace mixsim::sweep {
+
+struct GatherResult {
+  int complete = 0, failed = 0, missing = 0;
+  std::string summary_dir;
+};
+
+// Throws ConfigError for a directory without a plan. `plots`: draw the figures (they
+// need gnuplot).
+GatherResult Gather(const std::string& dir, bool plots);
+
+}  // namespace mixsim::sweep

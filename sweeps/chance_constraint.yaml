@@ -1,0 +1,22 @@
+# Does GP-MPC deliver the probability its chance constraint promises, and what does it
+# cost? The emergency-braking and WLTP worlds against 200 sampled humans each (a driver
+# profile drawn per seed and the driver's Ornstein-Uhlenbeck variability: docs/hv_model.md),
+# nominal MPC against GP-MPC at p_def = 0.9, 0.95, 0.99. 1600 runs; the result is in
+# docs/reproduction.md ("Chance constraint"). Run it with
+#   mixsim sweep plan sweeps/chance_constraint.yaml --out results/chance_constraint
+#   mixsim sweep run results/chance_constraint && mixsim sweep gather results/chance_constraint
+name: chance_constraint
+description: EB and WLTP, 200 sampled humans each, nominal MPC against GP-MPC at p_def 0.9 / 0.95 / 0.99.
+worlds: [../worlds/emergency_braking.yaml, ../worlds/wltp.yaml]
+set:
+  hv.driver.profile: sample
+  hv.driver.mode: sample
+  on_collision: stop
+seeds: {count: 200, first: 1}
+controllers:
+  - nominal_mpc
+  - name: gp_mpc
+    axes:
+      - {key: controller.extra_params.gp_mpc.p_def, values: [0.9, 0.95, 0.99]}
+metrics: [distance_m.av1, distance_m.hv, min_gap_av_hv_m, time_below_delta_av_hv_s, slack_integral_m_s,
+          collisions, solver_failures, fallback_steps, controller_time_s.mean]

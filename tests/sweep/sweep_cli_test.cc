@@ -1,0 +1,140 @@
+// `mixsim sweep` on the local backend, as a user runs it: plan, run, status, gather;
+// an interrupted sweep resumed without running a finished run twice; a failed run
+// reported by gather; bad sweep files (docs/sweeps.md).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/csv.h"
+#include "tests/sweep/sweep_test_util.h"
+
+namespace mixsim::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SweepCli, PlanRunGather) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", BrakingSweep(4, 2) + "controllers: [nominal_mpc, gp_mpc]\n");
+  const fs::path dir = t / "sw";
+  Result r = Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, dir.string() + ": 8 runs planned (1 world, 2 controllers, 4 seeds); next: mixsim sweep run " +
+                       dir.string() + "\n");
+  const nlohmann::json plan = nlohmann::json::parse(ReadFile(dir / "plan.json"));
+  EXPECT_EQ(plan["runs"].size(), 8u);
+  EXPECT_EQ(plan["runs"][5]["overrides"], nlohmann::json({"duration_s=2", "hv.driver.mode=sample", "seed=2"}));
+  EXPECT_EQ(plan["runs"][5]["controller"], "gp_mpc");
+  EXPECT_EQ(plan["runs"][5]["p_def"], 0.95);
+  EXPECT_EQ(plan["inputs"].size(), 2u);  // the world and the driver model it names
+  // Planned once: a second plan into the same directory is refused.
+  r = Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, dir.string() + ": already exists; expected a new directory (a plan is written once: resume it "
+                                  "with `mixsim sweep resume`, or plan into another directory)\n");
+
+  r = Mixsim("sweep run " + dir.string() + " -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(CompleteRuns(dir, 8), 8);
+  r = Mixsim("sweep status " + dir.string());
+  EXPECT_EQ(r.out, dir.string() + ": 8 runs: 8 complete, 0 failed, 0 pending\n");
+  // Nothing to do the second time, and nothing run again.
+  r = Mixsim("sweep run " + dir.string());
+  EXPECT_EQ(r.code, 0);
+  for (const auto& [index, n] : Starts(dir)) EXPECT_EQ(n, 1) << "run " << index;
+
+  r = Mixsim("sweep gather " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const fs::path s = dir / "summary";
+  EXPECT_FALSE(fs::exists(s / "missing.txt"));
+  const CsvTable runs = CsvTable::Read((s / "runs.csv").string());
+  ASSERT_EQ(runs.num_rows(), 8u);
+  EXPECT_EQ(runs.Text(7, runs.Find("status")), "complete");
+  EXPECT_EQ(runs.Text(7, runs.Find("label")), "gp_mpc");
+  EXPECT_EQ(runs.Text(7, runs.Find("seed")), "4");
+  // A run's row holds its metrics.json numbers.
+  const nlohmann::json m = nlohmann::json::parse(ReadFile(dir / "runs" / "000007" / "metrics.json"));
+  EXPECT_DOUBLE_EQ(runs.Number(7, runs.Find("min_gap_av_hv_m")), m["min_gap_av_hv_m"].get<double>());
+  const nlohmann::json sum = nlohmann::json::parse(ReadFile(s / "summary.json"));
+  EXPECT_EQ(sum["runs"]["complete"], 8);
+  ASSERT_EQ(sum["controllers"].size(), 2u);
+  EXPECT_EQ(sum["controllers"][1]["label"], "gp_mpc");
+  EXPECT_EQ(sum["controllers"][1]["p_def"], 0.95);
+  EXPECT_EQ(sum["controllers"][0]["collision_rate"]["trials"], 4);
+  EXPECT_EQ(sum["controllers"][0]["step_satisfaction"]["pooled"]["trials"], 4 * 20);
+  EXPECT_TRUE(fs::exists(s / "plots" / "min_gap_av_hv_cdf.png"));
+  EXPECT_NE(ReadFile(s / "summary.md").find("| nominal_mpc | 4/4 | – |"), std::string::npos) << ReadFile(s / "summary.md");
+}
+
+TEST(SweepCli, AnInterruptedSweepResumesWithoutRunningAFinishedRunTwice) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", BrakingSweep(8, 30));
+  const fs::path dir = t / "sw";
+  ASSERT_EQ(Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string()).code, 0);
+  // One process; SIGINT once a run or two have finished.
+  Result r = Mixsim("sweep run " + dir.string() + " -j 1 & pid=$!; d=" + (dir / "runs").string() +
+                    "; for i in $(seq 600); do [ -d $d/000001 ] && break; sleep 0.01; done; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.code, 130) << r.out;
+  const int before = CompleteRuns(dir, 8);
+  EXPECT_GE(before, 2);
+  EXPECT_LT(before, 8);
+  EXPECT_EQ(Debris(dir), 0);
+  std::vector<int> finished;
+  for (int i = 0; i < 8; ++i) {
+    if (sweep::StateOf(dir.string(), i) == sweep::RunState::kComplete) finished.push_back(i);
+  }
+  r = Mixsim("sweep resume " + dir.string() + " -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(CompleteRuns(dir, 8), 8);
+  const std::map<int, int> starts = Starts(dir);
+  for (int i : finished) EXPECT_EQ(starts.at(i), 1) << "run " << i << " finished before the interrupt";
+  EXPECT_EQ(Mixsim("sweep gather " + dir.string() + " --no-plots").code, 0);
+}
+
+TEST(SweepCli, AFailedRunIsReportedByGather) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", FaultSweep(t));
+  const fs::path dir = t / "sw";
+  ASSERT_EQ(Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string()).code, 0);
+  Result r = Mixsim("sweep run " + dir.string());
+  EXPECT_EQ(r.code, 5) << r.out;
+  EXPECT_NE(r.out.find(": 2 runs: 1 complete, 1 failed, 0 pending\n"), std::string::npos) << r.out;
+  r = Mixsim("sweep gather " + dir.string() + " --no-plots");
+  EXPECT_EQ(r.code, 5);
+  EXPECT_EQ(r.out, (dir / "summary").string() + ": 1 complete, 1 failed, 0 missing (missing.txt lists them)\n");
+  EXPECT_EQ(ReadFile(dir / "summary" / "missing.txt"),
+            "1 failed exit 4: controller 'fault_test' failed at t = 0.50 s (step 5): it threw: injected fault\n");
+  const CsvTable runs = CsvTable::Read((dir / "summary" / "runs.csv").string());
+  EXPECT_EQ(runs.Text(0, runs.Find("status")), "complete");
+  EXPECT_EQ(runs.Text(1, runs.Find("status")), "failed");
+  // `run` leaves a failed run alone; `resume` runs it again (and it fails again).
+  EXPECT_EQ(Mixsim("sweep run " + dir.string()).code, 5);
+  EXPECT_EQ(Starts(dir).at(1), 1);
+  EXPECT_EQ(Mixsim("sweep resume " + dir.string()).code, 5);
+  EXPECT_EQ(Starts(dir).at(1), 2);
+  EXPECT_EQ(Starts(dir).at(0), 1);
+}
+
+TEST(SweepCli, BadSweepFilesAreLocatedAndWriteNothing) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", BrakingSweep(2, 2) + "axes: [{key: platoon.delta_m, values: [10, -1]}]\n");
+  Result r = Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + (t / "sw").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, (t / "s.yaml").string() + ": run 2 (world " + std::string(MIXSIM_SOURCE_DIR) +
+                       "/worlds/emergency_braking.yaml, controller world, duration_s=2, "
+                       "hv.driver.mode=sample, platoon.delta_m=-1, seed=1): --set platoon.delta_m: "
+                       "platoon.delta_m: expected a number > 0, got -1\n");
+  EXPECT_FALSE(fs::exists(t / "sw"));
+  WriteText(t / "b.yaml", "world: nope.yaml\nseeds: [1]\n");
+  r = Mixsim("sweep plan " + (t / "b.yaml").string() + " --out " + (t / "sw").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, (t / "b.yaml").string() + ":1:8: world: expected a world file, got 'nope.yaml' (" +
+                       (t / "nope.yaml").string() + " does not exist)\n");
+  r = Mixsim("sweep status " + (t / "nothing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, (t / "nothing").string() + ": expected a sweep directory made by `mixsim sweep plan` (with "
+                                              "plan.json), got no such directory\n");
+}
+
+}  // namespace
+}  // namespace mixsim::testing
