@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -43,7 +44,9 @@ void AddExecOptions(CLI::App* cmd, ExecArgs* a) {
       ->check(CLI::IsMember({"local", "slurm"}));
   cmd->add_option("-j,--jobs", a->jobs, "local: processes at once (default: the number of cores)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_flag("--detach", a->detach, "Return once submitted (slurm) instead of waiting; follow with status/gather");
+  cmd->add_flag("--detach", a->detach,
+                "Return at once (slurm: once submitted; local: the pool goes on in the background, output in "
+                "DIR/local.log); follow with status/gather");
   cmd->add_flag("--no-progress", a->no_progress, "No progress bar");
   cmd->add_option("--runs-per-task", a->slurm.runs_per_task, "slurm: runs per array task (default: about a minute's)")
       ->check(CLI::Range(1, 1000000));
@@ -75,8 +78,35 @@ int Execute(const ExecArgs& a, bool include_failed) {
     DirectoryLock lock(dir);
     LocalOptions o;
     o.jobs = a.jobs > 0 ? a.jobs : std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
-    o.progress = !a.no_progress;
+    o.progress = !a.no_progress && !a.detach;
     std::cout << "sweep: " << todo.size() << " runs on " << o.jobs << " local processes\n" << std::flush;
+    if (a.detach) {
+      // The pool goes on in a process of its own session, holding the lock (its copy of
+      // the descriptor), its output in DIR/local.log; `status` and `gather` follow it.
+      const std::string log = (fs::path(dir) / "local.log").string();
+      const pid_t pid = fork();
+      if (pid < 0) throw std::runtime_error("sweep: cannot start the detached pool (fork failed)");
+      if (pid > 0) {
+        std::cout << "sweep: detached (pid " << pid << ", output in " << log << "); follow with `mixsim sweep status "
+                  << a.dir << "`\n";
+        return 0;
+      }
+      setsid();
+      if (!std::freopen(log.c_str(), "a", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(1);
+      if (!std::freopen("/dev/null", "r", stdin)) _exit(1);
+      int code = 0;
+      try {
+        code = RunLocal(dir, plan, todo, o) > 0 ? kExitIncomplete : 0;
+        PrintCounts(dir, plan);
+      } catch (const Interrupted& e) {
+        code = 128 + e.signal();
+      } catch (const std::exception& e) {
+        std::cerr << "mixsim: " << e.what() << "\n";
+        code = 1;
+      }
+      std::fflush(nullptr);
+      _exit(code);
+    }
     RunLocal(dir, plan, todo, o);
   } else {
     const QueueState q = QueryQueue(dir);

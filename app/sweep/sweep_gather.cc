@@ -156,7 +156,9 @@ std::string Interval(const Proportion& p, int decimals) {
 std::string MeanCi(const SampleStats& s) {
   if (s.n == 0) return "–";
   const double half = (s.ci_high - s.ci_low) / 2;
-  const int d = std::abs(s.mean) >= 100 ? 1 : std::abs(s.mean) >= 1 ? 2 : 4;
+  // Three significant digits for small means (a controller time of 0.0016 s), else 1-2 decimals.
+  const double a = std::abs(s.mean);
+  const int d = a >= 100 ? 1 : a >= 1 || a == 0 ? 2 : std::min(9, 2 - static_cast<int>(std::floor(std::log10(a))));
   return FormatFixed(s.mean, d) + " ± " + FormatFixed(half, d);
 }
 

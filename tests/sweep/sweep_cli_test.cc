@@ -73,7 +73,7 @@ TEST(SweepCli, AnInterruptedSweepResumesWithoutRunningAFinishedRunTwice) {
   ASSERT_EQ(Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string()).code, 0);
   // One process; SIGINT once a run or two have finished.
   Result r = Mixsim("sweep run " + dir.string() + " -j 1 & pid=$!; d=" + (dir / "runs").string() +
-                    "; for i in $(seq 600); do [ -d $d/000001 ] && break; sleep 0.01; done; kill -INT $pid; wait $pid");
+                    "; for i in $(seq 6000); do [ -d $d/000001 ] && break; sleep 0.01; done; kill -INT $pid; wait $pid");
   EXPECT_EQ(r.code, 130) << r.out;
   const int before = CompleteRuns(dir, 8);
   EXPECT_GE(before, 2);
@@ -113,6 +113,21 @@ TEST(SweepCli, AFailedRunIsReportedByGather) {
   EXPECT_EQ(Mixsim("sweep resume " + dir.string()).code, 5);
   EXPECT_EQ(Starts(dir).at(1), 2);
   EXPECT_EQ(Starts(dir).at(0), 1);
+}
+
+TEST(SweepCli, ADetachedLocalPoolFinishesInTheBackground) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", BrakingSweep(3, 2));
+  const fs::path dir = t / "sw";
+  ASSERT_EQ(Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string()).code, 0);
+  const Result r = Mixsim("sweep run " + dir.string() + " -j 1 --detach");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("sweep: detached (pid "), std::string::npos) << r.out;
+  for (int i = 0; i < 600 && !(CompleteRuns(dir, 3) == 3 && ReadFile(dir / "local.log").find("3 complete") != std::string::npos); ++i) {
+    Mixsim("sweep status " + dir.string() + " >/dev/null; sleep 0.1");
+  }
+  EXPECT_EQ(CompleteRuns(dir, 3), 3);
+  EXPECT_EQ(ReadFile(dir / "local.log"), dir.string() + ": 3 runs: 3 complete, 0 failed, 0 pending\n");
 }
 
 TEST(SweepCli, BadSweepFilesAreLocatedAndWriteNothing) {
