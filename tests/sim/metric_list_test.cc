@@ -82,6 +82,7 @@ TEST(MetricList, KeysAreUniqueAndKeepMetricsJsonsNames) {
   for (const MetricDef& d : BuiltinMetrics()) EXPECT_TRUE(keys.insert(d.key).second) << d.key;
   EXPECT_EQ(keys, (std::set<std::string>{"distance_m", "min_gap_av_av_m", "min_gap_av_hv_m", "min_gap_m",
                                          "min_ttc_s", "max_decel_mps2", "max_jerk_mps3", "time_below_delta_s",
+                                         "time_below_delta_av_hv_s",
                                          "collisions", "max_lateral_m", "off_road_s", "controller_time_s",
                                          "solver_failures", "fallback_steps", "slack_max_m", "steps", "sim_time_s",
                                          "wall_time_s", "slack_integral_m_s", "slack_steps", "ended_by",

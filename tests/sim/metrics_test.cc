@@ -59,6 +59,27 @@ TEST(Metrics, TimeToCollisionDecelerationAndJerkByHand) {
   EXPECT_EQ(r.collisions, 0);
 }
 
+// Time below Δ counts a step when any consecutive gap is below Δ; the AV-HV figure (the
+// chance constraint's) only when the last AV's gap to the human is.
+TEST(Metrics, TimeBelowDeltaForAnyGapAndForTheAvHvGap) {
+  std::string text = kWorld;
+  text.replace(text.find("  length_m: 5\n"), 13, "  length_m: 5\n  delta_m: 10\n");
+  const WorldSpec w = ParseWorld(text, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -40}, {10, 10, 10}, {0, 0, 0});   // gaps 20, 20
+  const SimState s1 = At(1, {5, -3, -23}, {10, 10, 10}, {0, 0, 0});    // 8 (AV-AV), 20
+  const SimState s2 = At(2, {10, -10, -19}, {10, 10, 10}, {0, 0, 0});  // 20, 9 (AV-HV)
+  const SimState s3 = At(3, {15, -5, -14}, {10, 10, 10}, {0, 0, 0});
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnStep(s1, rec);
+  m.OnStep(s2, rec);
+  m.OnEnd(s3);
+  EXPECT_DOUBLE_EQ(m.metrics().time_below_delta_s, 2 * 0.5);
+  EXPECT_DOUBLE_EQ(m.metrics().time_below_delta_av_hv_s, 1 * 0.5);
+}
+
 TEST(Metrics, ContactFlagsDecideCollisionsWhenPresent) {
   const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
   MetricsCollector m;
