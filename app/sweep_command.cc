@@ -64,9 +64,21 @@ void PrintCounts(const std::string& dir, const Plan& plan) {
             << c.pending << " pending\n";
 }
 
+// The plan's relative paths start where it was made (Slurm jobs get --chdir to it).
+void EnterPlanDirectory(const std::string& dir, const Plan& plan) {
+  std::error_code ec;
+  fs::current_path(plan.cwd, ec);
+  if (ec) {
+    throw ConfigError(SourceMark{dir, 0, 0}, "",
+                      "cannot enter the directory the plan was made in; expected " + plan.cwd + ", got '" +
+                          ec.message() + "'");
+  }
+}
+
 int Execute(const ExecArgs& a, bool include_failed) {
   const std::string dir = Absolute(a.dir);
   const Plan plan = ReadPlan(dir);
+  if (a.backend == "local") EnterPlanDirectory(dir, plan);
   const std::vector<int> todo = RunsToDo(dir, plan, include_failed);
   const Counts before = CountStates(dir, plan);
   if (todo.empty()) {
@@ -214,9 +226,7 @@ class SweepCommand final : public CliCommand {
   int Worker() {
     const std::string dir = Absolute(worker_dir_);
     const sweep::Plan plan = ReadPlan(dir);
-    std::error_code ec;
-    fs::current_path(plan.cwd, ec);  // the plan's relative paths start here
-    if (ec) throw ConfigError(SourceMark{dir, 0, 0}, "", "cannot enter the plan's directory " + plan.cwd);
+    EnterPlanDirectory(dir, plan);
     int failed = 0;
     for (int i : worker_runs_) {
       if (i < 0 || i >= static_cast<int>(plan.runs.size())) {

@@ -130,6 +130,18 @@ TEST(SweepCli, ADetachedLocalPoolFinishesInTheBackground) {
   EXPECT_EQ(ReadFile(dir / "local.log"), dir.string() + ": 3 runs: 3 complete, 0 failed, 0 pending\n");
 }
 
+// A plan keeps its paths relative to where it was made; `run` from elsewhere finds them.
+TEST(SweepCli, RunsFromAnotherDirectoryThanThePlan) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", FaultSweep(t));
+  const std::string mixsim = std::string(MIXSIM_BIN_DIR) + "/mixsim";
+  ASSERT_EQ(std::system(("cd " + t.string() + " && " + mixsim + " sweep plan s.yaml --out sw >/dev/null").c_str()), 0);
+  EXPECT_NE(ReadFile(t / "sw" / "plan.json").find("\"world\": \"fault_world.yaml\""), std::string::npos);
+  const int code = std::system(("cd / && " + mixsim + " sweep run " + (t / "sw").string() + " >/dev/null 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(code), 5);  // run 1 fails by design; run 0 completes
+  EXPECT_EQ(CompleteRuns(t / "sw", 2), 1);
+}
+
 TEST(SweepCli, BadSweepFilesAreLocatedAndWriteNothing) {
   const fs::path t = FreshTestDir("sweep_cli_");
   WriteText(t / "s.yaml", BrakingSweep(2, 2) + "axes: [{key: platoon.delta_m, values: [10, -1]}]\n");
