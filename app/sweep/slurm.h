@@ -21,8 +21,9 @@ struct SlurmOptions {
 };
 
 // Seconds a run of `steps` steps is assumed to take when choosing K and --time: the
-// MPC worlds measured 1.2-1.4 ms per 0.1 s step here (docs/performance.md), doubled.
-inline constexpr double kEstimatedSecondsPerStep = 0.003;
+// MPC worlds measured 1.1-1.5 ms per 0.1 s step here (docs/performance.md); the --time
+// limit keeps a factor of three on top.
+inline constexpr double kEstimatedSecondsPerStep = 0.0015;
 
 struct Submission {
   std::vector<std::string> array_jobs;
