@@ -1,10 +1,11 @@
 # common/: the bottom layer. Errors with source marks, strict parameter reading (from
-# YAML), the one CSV reader, number formatting, SHA-256, the normal quantile, and the run files' names and
+# YAML), the one CSV reader, number formatting, SHA-256, the normal quantile, typo detection, and the run files' names and
 # shared code (run_files: JSON through nlohmann-json). Uses nothing of the project.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mixsim_common STATIC
   error.cc
   params.cc
+  typo.cc
   yaml_params.cc
   csv.cc
   format.cc

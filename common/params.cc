@@ -7,6 +7,8 @@
 #include <sstream>
 #include <vector>
 
+#include "common/typo.h"
+
 namespace mixsim {
 namespace {
 
@@ -30,28 +32,6 @@ std::string FormatNumber(double v) {
   std::ostringstream os;
   os << v;
   return os.str();
-}
-
-// The Levenshtein distance between two keys.
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// A typo: at most two edits away, and fewer than half the key's length.
-bool CloseTo(std::string_view typed, std::string_view key) {
-  const size_t d = EditDistance(typed, key);
-  return d > 0 && d <= 2 && 2 * d < key.size();
 }
 
 std::string RangeText(double lo, double hi) {

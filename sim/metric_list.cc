@@ -182,6 +182,12 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return Count(m.fallback_steps); };
   add(d);
 
+  // A controller that commands beyond the platoon's limits is clamped by the plant.
+  d = {};
+  d.key = "clamped_steps", d.label = "clamped steps", d.integer = true;
+  d.values = [](const RunMetrics& m) { return Count(m.clamped_steps); };
+  add(d);
+
   d = {};
   d.key = "slack_max_m", d.label = "max slack", d.unit = "m", d.decimals = 3;
   d.values = [](const RunMetrics& m) { return One(m.slack_max_m); };

@@ -109,6 +109,7 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   if (rec.diagnostics.status == SolveStatus::kSolvedWithSlack) ++m_.slack_steps;
   m_.slack_integral_m_s += rec.diagnostics.slack_max_m * world_->dt_s;
   if (rec.diagnostics.fallback_used) ++m_.fallback_steps;
+  if (rec.clamped_commands > 0) ++m_.clamped_steps;
   m_.slack_max_m = std::max(m_.slack_max_m, rec.diagnostics.slack_max_m);
 }
 

@@ -51,6 +51,7 @@ struct RunMetrics {
   TimingStats controller_time;
   int solver_failures = 0;         // steps whose status was not a success (IsSuccess)
   int fallback_steps = 0;
+  int clamped_steps = 0;  // steps at which the plant clamped an AV command to the limits
   double slack_max_m = 0.0;
   std::int64_t steps = 0;
   double sim_time_s = 0.0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/csv.h"
+#include "common/limits.h"
 #include "common/error.h"
 
 namespace mixsim {
@@ -175,6 +176,11 @@ SpeedCeiling SpeedCeiling::Shape(const ReferenceProfile& v_ref, double dt_s, dou
   // K: the first grid step one whole step past the profile's last change (k dt may
   // round below the change time itself), so v_ref(t_k) is the same for all k >= K.
   const double from_s = std::max(0.0, v_ref.ConstantFromS());
+  if (!(from_s / dt_s <= static_cast<double>(limits::kMaxSteps))) {  // the loader's located error comes first
+    throw std::invalid_argument("SpeedCeiling::Shape: expected a profile constant after at most " +
+                                std::to_string(limits::kMaxSteps) + " steps, got one changing at " +
+                                std::to_string(from_s) + " s");
+  }
   const auto last = static_cast<std::int64_t>(std::ceil(from_s / dt_s)) + 1;
   SpeedCeiling c;
   c.c_mps_.resize(static_cast<std::size_t>(last) + 1);

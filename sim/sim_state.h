@@ -67,6 +67,7 @@ struct StepRecord {
   double hv_a_cmd_mps2 = 0.0;    // the HV driver's desired acceleration over the same interval
   Diagnostics diagnostics;
   double controller_time_s = 0.0;  // wall clock of Controller::Step()
+  int clamped_commands = 0;  // AVs commanding more than 1e-6 m/s² beyond [a_min, a_max] (clamped)
 };
 
 }  // namespace mixsim

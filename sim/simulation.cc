@@ -98,8 +98,9 @@ void Simulation::Fault(const std::string& why) const {
 
 // The plugin call site (issue 12, fault injection): what a plugin throws and a command
 // that is not a finite number per AV stop the run with a ControllerFault; commands
-// outside the limits are clamped by the plant, and trajectory.csv logs both the command
-// (_a_cmd_mps2) and what was realised (_a_mps2).
+// outside the limits are clamped by the plant and counted (metrics.json `clamped_steps`),
+// and trajectory.csv logs both the clamped command (_a_cmd_mps2) and what was realised
+// (_a_mps2).
 void Simulation::CallController() {
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -120,6 +121,12 @@ void Simulation::CallController() {
       Fault("it returned a non-finite acceleration for av" + std::to_string(i + 1) + " (" +
             std::to_string(cmd_.av_a_mps2[i]) + ")");
     }
+  }
+  // Beyond a solver's bound tolerance (Ipopt may return a_min - 1e-8): clamped and counted.
+  constexpr double kTolMps2 = 1e-6;
+  record_.clamped_commands = 0;
+  for (const double a : cmd_.av_a_mps2) {
+    record_.clamped_commands += a < world_.limits.a_min_mps2 - kTolMps2 || a > world_.limits.a_max_mps2 + kTolMps2;
   }
 }
 

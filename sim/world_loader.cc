@@ -230,6 +230,13 @@ void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& c
   ref.limit = r.Choice("limit", "none", {"none", "ceiling"});
   r.Finish();
   if (ref.limit != "ceiling") return;
+  // The ceiling is stored for every step up to the profile's last change.
+  const double last_change_s = ref.profile.ConstantFromS();
+  if (last_change_s / w->dt_s > static_cast<double>(limits::kMaxSteps)) {
+    r.Fail("limit", "expected a reference that stops changing within " + std::to_string(limits::kMaxSteps) +
+                        " steps (" + Num(static_cast<double>(limits::kMaxSteps) * w->dt_s) +
+                        " s at this dt_s) for a ceiling, got a change at t = " + Num(last_change_s) + " s");
+  }
   ref.ceiling = SpeedCeiling::Shape(ref.profile, w->dt_s, -w->limits.a_min_mps2);
   if (ref.ceiling.MinMps() < w->limits.v_min_mps) {
     r.Fail("limit", "expected a ceiling >= platoon.limits.v_min_mps = " + Num(w->limits.v_min_mps) +

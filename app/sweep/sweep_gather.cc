@@ -14,6 +14,7 @@
 #include "common/format.h"
 #include "common/run_files.h"
 #include "render/sweep_plots.h"
+#include "sim/metric_list.h"
 #include "sim/output.h"
 
 namespace mixsim::sweep {
@@ -190,6 +191,29 @@ bool NumericAxis(const std::vector<Row>& rows, size_t a, std::vector<double>* va
 }
 
 }  // namespace
+
+std::vector<std::string> GatherableMetricNames(int num_avs) {
+  const std::vector<std::string> vehicles = run_files::VehicleNames(num_avs);
+  // The metrics that are JSON, not numbers, written for a run with one collision: then
+  // every number they can hold appears.
+  RunMetrics sample;
+  sample.collision_events.push_back(CollisionEvent{1.0, 0, "", 1.0});
+  std::vector<std::string> names;
+  for (const MetricDef& d : BuiltinMetrics()) {
+    if (d.json) {
+      Json j = Json::object();
+      d.json(sample, &j[d.key]);
+      std::vector<std::pair<std::string, double>> flat;
+      Flatten(j, "", &flat);
+      for (const auto& [k, v] : flat) names.push_back(k);
+    } else if (d.shape == MetricShape::kScalar) {
+      names.push_back(d.key);
+    } else {
+      for (const std::string& e : MetricEntryNames(d, vehicles)) names.push_back(d.key + "." + e);
+    }
+  }
+  return names;
+}
 
 GatherResult Gather(const std::string& dir, bool plots) {
   const Plan plan = ReadPlan(dir);

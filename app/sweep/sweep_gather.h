@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace mixsim::sweep {
 
@@ -12,6 +13,11 @@ struct GatherResult {
   int complete = 0, failed = 0, missing = 0;
   std::string summary_dir;
 };
+
+// Every name gather can summarise for a world with `num_avs` AVs: metrics.json's numbers
+// flattened ("distance_m.av1", "collisions", "first_collision.t_s"), including the
+// metrics that do not apply to every plant.
+std::vector<std::string> GatherableMetricNames(int num_avs);
 
 // Throws ConfigError for a directory without a plan. `plots`: draw the figures (they
 // need gnuplot).

@@ -1,5 +1,6 @@
 #include "app/sweep/sweep_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -7,8 +8,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "app/sweep/sweep_gather.h"
 #include "common/sha256.h"
 #include "common/text_file.h"
+#include "common/typo.h"
 #include "common/yaml_params.h"
 #include "sim/output.h"
 #include "sim/plugin_loader.h"
@@ -40,6 +43,22 @@ std::string Describe(const PlannedRun& r) {
   std::string s = "run " + std::to_string(r.index) + " (world " + r.world + ", controller " + r.label;
   for (const std::string& o : r.overrides) s += ", " + o;
   return s + ")";
+}
+
+// Each metric the sweep summarises must be a number of this world's metrics.json.
+void CheckMetrics(const SweepSpec& spec, const WorldSpec& w, const std::string& world_path) {
+  const std::vector<std::string> known = GatherableMetricNames(w.NumAvs());
+  for (size_t i = 0; i < spec.metrics.size(); ++i) {
+    const std::string& m = spec.metrics[i];
+    if (std::find(known.begin(), known.end(), m) != known.end()) continue;
+    std::string guess;
+    for (const std::string& k : known) {
+      if (guess.empty() && CloseTo(m, k)) guess = "; did you mean " + k + "?";
+    }
+    throw ConfigError(spec.metric_marks[i], "metrics[" + std::to_string(i) + "]",
+                      "expected a number of metrics.json for " + world_path + " (" + std::to_string(w.NumAvs()) +
+                          " AVs), got '" + m + "'" + guess);
+  }
 }
 
 }  // namespace
@@ -75,6 +94,7 @@ Plan MakePlan(const SweepSpec& spec) {
       } catch (const ConfigError& e) {
         throw ConfigError(spec.source_file + ": " + Describe(r) + ": " + e.what());
       }
+      CheckMetrics(spec, w, r.world);
       double p_def = NAN;
       for (const ParamEntry& e : w.controller.params.entries) {
         if (e.key == "p_def" && e.kind == ParamKind::kScalar) p_def = std::strtod(e.values[0].c_str(), nullptr);

@@ -225,6 +225,25 @@ std::vector<std::uint64_t> ReadSeeds(const YAML::Node& node, const Ctx& ctx) {
   return seeds;
 }
 
+// The items of the list at `key`, each a scalar: `what_list` when the node is not a list
+// (or is empty where `non_empty`), `what_item` for an item that is not a scalar.
+struct ListItem {
+  std::string text;
+  std::string path;  // key[i]
+  YAML::Node node;
+};
+std::vector<ListItem> ReadScalarList(const YAML::Node& list, const std::string& key, bool non_empty,
+                                     const std::string& what_list, const std::string& what_item, const Ctx& ctx) {
+  if (!list.IsSequence() || (non_empty && list.size() == 0)) throw ConfigError(MarkOf(list, key, ctx.src), key, what_list);
+  std::vector<ListItem> items;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string ipath = key + "[" + std::to_string(i) + "]";
+    if (!list[i].IsScalar()) throw ConfigError(MarkOf(list[i], ipath, ctx.src), ipath, what_item);
+    items.push_back({list[i].Scalar(), ipath, list[i]});
+  }
+  return items;
+}
+
 SweepSpec Build(const YAML::Node& root, const Ctx& ctx) {
   SweepSpec s;
   const Params p = MapToParams(root, "", ctx.src);
@@ -246,14 +265,9 @@ SweepSpec Build(const YAML::Node& root, const Ctx& ctx) {
     s.worlds.push_back(world_path("world", r.String("world", ""), root["world"]));
   } else {
     r.Use("worlds");
-    const YAML::Node list = root["worlds"];
-    if (!list.IsSequence() || list.size() == 0) {
-      throw ConfigError(MarkOf(list, "worlds", ctx.src), "worlds", "expected a non-empty list of world files");
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string ipath = "worlds[" + std::to_string(i) + "]";
-      if (!list[i].IsScalar()) throw ConfigError(MarkOf(list[i], ipath, ctx.src), ipath, "expected a world file path");
-      s.worlds.push_back(world_path(ipath, list[i].Scalar(), list[i]));
+    for (const ListItem& w : ReadScalarList(root["worlds"], "worlds", true, "expected a non-empty list of world files",
+                                            "expected a world file path", ctx)) {
+      s.worlds.push_back(world_path(w.path, w.text, w.node));
     }
   }
   if (r.Has("set")) {
@@ -294,34 +308,27 @@ SweepSpec Build(const YAML::Node& root, const Ctx& ctx) {
   }
   if (r.Has("plugin_dirs")) {
     r.Use("plugin_dirs");
-    const YAML::Node list = root["plugin_dirs"];
-    if (!list.IsSequence()) {
-      throw ConfigError(MarkOf(list, "plugin_dirs", ctx.src), "plugin_dirs", "expected a list of directories");
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string ipath = "plugin_dirs[" + std::to_string(i) + "]";
-      const std::string rel = list[i].IsScalar() ? list[i].Scalar() : "";
-      const fs::path full = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(ctx.src.base_dir) / rel;
+    for (const ListItem& d : ReadScalarList(root["plugin_dirs"], "plugin_dirs", false, "expected a list of directories",
+                                            "expected a directory", ctx)) {
+      const fs::path full = fs::path(d.text).is_absolute() ? fs::path(d.text) : fs::path(ctx.src.base_dir) / d.text;
       std::error_code ec;
-      if (rel.empty() || !fs::is_directory(full, ec)) {
-        throw ConfigError(MarkOf(list[i], ipath, ctx.src), ipath, "expected a directory, got '" + rel + "'");
+      if (d.text.empty() || !fs::is_directory(full, ec)) {
+        throw ConfigError(MarkOf(d.node, d.path, ctx.src), d.path, "expected a directory, got '" + d.text + "'");
       }
       s.plugin_dirs.push_back(fs::absolute(full).lexically_normal().string());
     }
   }
   if (r.Has("metrics")) {
     r.Use("metrics");
-    const YAML::Node list = root["metrics"];
-    if (!list.IsSequence() || list.size() == 0) {
-      throw ConfigError(MarkOf(list, "metrics", ctx.src), "metrics", "expected a non-empty list of metrics.json entries");
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string ipath = "metrics[" + std::to_string(i) + "]";
-      if (!list[i].IsScalar()) throw ConfigError(MarkOf(list[i], ipath, ctx.src), ipath, "expected a metric name");
-      s.metrics.push_back(list[i].Scalar());
+    for (const ListItem& m : ReadScalarList(root["metrics"], "metrics", true,
+                                            "expected a non-empty list of metrics.json entries", "expected a metric name",
+                                            ctx)) {
+      s.metrics.push_back(m.text);
+      s.metric_marks.push_back(MarkOf(m.node, m.path, ctx.src));
     }
   } else {
     s.metrics = DefaultSweepMetrics();
+    s.metric_marks.assign(s.metrics.size(), SourceMark{});
   }
   r.Finish();
   // Every key set once per run: an axis may not repeat another axis or a fixed set.

@@ -43,6 +43,7 @@ struct SweepSpec {
   std::vector<std::uint64_t> seeds;
   std::vector<ControllerVariant> controllers;  // never empty (the world's own: name "")
   std::vector<std::string> metrics;            // metrics.json entries ("distance_m.av1")
+  std::vector<SourceMark> metric_marks;        // where each is named (unknown for the defaults)
   std::vector<std::string> plugin_dirs;        // searched first for controller plugins
 };
 

@@ -70,9 +70,9 @@ TEST(FaultInjection, NonFiniteAccelerationsStopTheRun) {
             "controller 'fault_test' failed at t = 0.00 s (step 0): it returned a non-finite acceleration for av1 (-inf)");
 }
 
-// Out of the limits: the plant clamps the command to the limits (sim/kinematic_plant.cc)
-// and logs the clamped command; no state leaves the limits. (The plugin's raw value is
-// not logged: docs/reliability.md.)
+// Out of the limits: the plant clamps the command to the limits (sim/kinematic_plant.cc),
+// logs the clamped command and counts the steps; no state leaves the limits. (The
+// plugin's raw value is not logged: docs/reliability.md.)
 TEST(FaultInjection, AccelerationsBeyondTheLimitsAreClampedAndLogged) {
   const RunResult r = RunFault("fault: limits, a_mps2: 1000000");
   const CsvTable t = CsvTable::Parse(r.files.at(rf::kTrajectoryCsv), "trajectory.csv");
@@ -84,6 +84,11 @@ TEST(FaultInjection, AccelerationsBeyondTheLimitsAreClampedAndLogged) {
   const RunResult low = RunFault("fault: limits, a_mps2: -1000");
   const CsvTable tl = CsvTable::Parse(low.files.at(rf::kTrajectoryCsv), "trajectory.csv");
   EXPECT_GE(tl.Number(0, tl.Require("av2_a_mps2", "")), -4.0 - 1e-9);
+  // Every step from at_step 0 on was clamped; a controller within the limits never is.
+  EXPECT_EQ(r.metrics.clamped_steps, r.metrics.steps);
+  EXPECT_EQ(low.metrics.clamped_steps, low.metrics.steps);
+  EXPECT_EQ(RunFault("fault: limits, a_mps2: 1.5").metrics.clamped_steps, 0);
+  EXPECT_EQ(RunFault("fault: limits, a_mps2: 1000000, at_step: 4").metrics.clamped_steps, r.metrics.steps - 4);
 }
 
 // The simulator is not real time: a slow step slows the run and is measured in

@@ -84,7 +84,7 @@ TEST(MetricList, KeysAreUniqueAndKeepMetricsJsonsNames) {
                                          "min_ttc_s", "max_decel_mps2", "max_jerk_mps3", "time_below_delta_s",
                                          "time_below_delta_av_hv_s",
                                          "collisions", "max_lateral_m", "off_road_s", "controller_time_s",
-                                         "solver_failures", "fallback_steps", "slack_max_m", "steps", "sim_time_s",
+                                         "solver_failures", "fallback_steps", "clamped_steps", "slack_max_m", "steps", "sim_time_s",
                                          "wall_time_s", "slack_integral_m_s", "slack_steps", "ended_by",
                                          "first_collision", "collision_events"}));
 }

@@ -230,6 +230,16 @@ TEST(WorldLoader, ReferenceLimitErrors) {
                             "{t_s: 1, v_mps: 5}", "{t_s: 1, v_mps: 2}")),
             "w.yaml:13:10: reference.limit: expected a ceiling >= platoon.limits.v_min_mps = 3 "
             "at every step, got 2 at t = 1 s; lower v_min_mps or set limit: none");
+  // The ceiling is stored per step up to the last change: a change at 1.3e53 s (found by
+  // the world_loader fuzzer: an out-of-range cast, then an impossible allocation) is a
+  // located error, as is one past the step limit at this dt_s.
+  EXPECT_EQ(ErrorOf(Replace(WithCeiling(kWorld), "{t_s: 1, v_mps: 5}", "{t_s: 1.31111e+53, v_mps: 5}")),
+            "w.yaml:13:10: reference.limit: expected a reference that stops changing within 10000000 steps "
+            "(1e+06 s at this dt_s) for a ceiling, got a change at t = 1.31111e+53 s");
+  EXPECT_EQ(ErrorOf(Replace(WithCeiling(kWorld), "{t_s: 1, v_mps: 5}", "{t_s: 2000000, v_mps: 5}")),
+            "w.yaml:13:10: reference.limit: expected a reference that stops changing within 10000000 steps "
+            "(1e+06 s at this dt_s) for a ceiling, got a change at t = 2e+06 s");
+  EXPECT_NO_THROW(ParseWorld(Replace(kWorld, "{t_s: 1, v_mps: 5}", "{t_s: 1.31111e+53, v_mps: 5}"), "w.yaml", "."));
 }
 
 TEST(WorldLoader, EmergencyBrakingObeysItsReferenceAndThePaperCopiesDoNot) {

@@ -157,6 +157,19 @@ TEST(SweepCli, BadSweepFilesAreLocatedAndWriteNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, (t / "b.yaml").string() + ":1:8: world: expected a world file, got 'nope.yaml' (" +
                        (t / "nope.yaml").string() + " does not exist)\n");
+  // A metric gather could not find: a located error at plan time, with the likely name.
+  WriteText(t / "m.yaml", BrakingSweep(1, 2) + "metrics: [collisions, distance_m.av1, min_gap_av_hv]\n");
+  r = Mixsim("sweep plan " + (t / "m.yaml").string() + " --out " + (t / "sw").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, (t / "m.yaml").string() + ":5:39: metrics[2]: expected a number of metrics.json for " +
+                       std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml (2 AVs), got "
+                       "'min_gap_av_hv'; did you mean min_gap_av_hv_m?\n");
+  WriteText(t / "m.yaml", BrakingSweep(1, 2) + "metrics: [distance_m.av3]\n");
+  r = Mixsim("sweep plan " + (t / "m.yaml").string() + " --out " + (t / "sw").string());
+  EXPECT_EQ(r.out, (t / "m.yaml").string() + ":5:11: metrics[0]: expected a number of metrics.json for " +
+                       std::string(MIXSIM_SOURCE_DIR) + "/worlds/emergency_braking.yaml (2 AVs), got "
+                       "'distance_m.av3'; did you mean distance_m.av1?\n");
+  EXPECT_FALSE(fs::exists(t / "sw"));
   r = Mixsim("sweep status " + (t / "nothing").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, (t / "nothing").string() + ": expected a sweep directory made by `mixsim sweep plan` (with "

@@ -108,5 +108,24 @@ TEST_F(SweepSpecTest, BadFilesGetLocatedErrors) {
   EXPECT_EQ(Error("world: w.yaml\nseeds: [1\n"), "s.yaml:3:1: malformed YAML: end of sequence flow not found");
 }
 
+TEST_F(SweepSpecTest, ListsOfFilesDirectoriesAndMetrics) {
+  EXPECT_EQ(Error("worlds: []\nseeds: [1]\n"), "s.yaml:1:9: worlds: expected a non-empty list of world files");
+  EXPECT_EQ(Error("worlds: [w.yaml, {a: 1}]\nseeds: [1]\n"), "s.yaml:1:18: worlds[1]: expected a world file path");
+  EXPECT_EQ(Error("world: w.yaml\nseeds: [1]\nplugin_dirs: x\n"), "s.yaml:3:14: plugin_dirs: expected a list of directories");
+  EXPECT_EQ(Error("world: w.yaml\nseeds: [1]\nplugin_dirs: [nope]\n"),
+            "s.yaml:3:15: plugin_dirs[0]: expected a directory, got 'nope'");
+  EXPECT_EQ(Error("world: w.yaml\nseeds: [1]\nmetrics: []\n"),
+            "s.yaml:3:10: metrics: expected a non-empty list of metrics.json entries");
+  EXPECT_EQ(Error("world: w.yaml\nseeds: [1]\nmetrics: [collisions, [a]]\n"),
+            "s.yaml:3:23: metrics[1]: expected a metric name");
+  const SweepSpec s = Parse("worlds: [w.yaml, v.yaml]\nseeds: [1]\nplugin_dirs: [.]\nmetrics: [collisions, steps]\n");
+  EXPECT_EQ(s.worlds, (std::vector<std::string>{(dir_ / "w.yaml").string(), (dir_ / "v.yaml").string()}));
+  EXPECT_EQ(s.plugin_dirs, (std::vector<std::string>{(fs::absolute(dir_) / ".").lexically_normal().string()}));
+  EXPECT_EQ(s.metrics, (std::vector<std::string>{"collisions", "steps"}));
+  ASSERT_EQ(s.metric_marks.size(), 2u);
+  EXPECT_EQ(s.metric_marks[1].line, 4);
+  EXPECT_EQ(s.metric_marks[1].col, 23);
+}
+
 }  // namespace
 }  // namespace mixsim::sweep
