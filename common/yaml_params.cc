@@ -48,6 +48,12 @@ Params MapToParams(const YAML::Node& node, const std::string& key_path, const Ya
     throw ConfigError(p.mark, key_path, std::string("expected a map, got ") + got);
   }
   for (auto it = node.begin(); it != node.end(); ++it) {
+    // Readers look a key's value up by its name: a key that is no name (`: x`, `~: x`,
+    // `? [a]`) could not be found again (yaml-cpp's InvalidNode; human_model fuzz finding).
+    if (!it->first.IsScalar() || it->first.Scalar().empty()) {
+      throw ConfigError(MarkOf(it->first, key_path, src), key_path,
+                        std::string("expected a key name, got ") + (it->first.IsScalar() ? "''" : KindOf(it->first)));
+    }
     ParamEntry e;
     e.key = ScalarText(it->first);
     const std::string path = key_path.empty() ? e.key : key_path + "." + e.key;

@@ -37,6 +37,16 @@ TEST(MapToParams, ExactErrors) {
             "w.yaml:3:1: top.a: duplicate key; expected each key once, first given at line 1");
   EXPECT_EQ(ErrorOf([&] { MapToParams(YAML::Load("[1, 2]"), "top", src); }),
             "w.yaml:1:1: top: expected a map, got a list");
+  // Keys that are no name (a null, an empty string, a list): the human_model fuzzer's
+  // `profiles: {: {...}}` escaped as YAML::InvalidNode from a lookup by name.
+  EXPECT_EQ(ErrorOf([&] { MapToParams(YAML::Load("a: 1\n: {b: 2}\n"), "profiles", src); }),
+            "w.yaml:2:1: profiles: expected a key name, got nothing");
+  EXPECT_EQ(ErrorOf([&] { MapToParams(YAML::Load("a: 1\n~: 2\n"), "top", src); }),
+            "w.yaml:2:1: top: expected a key name, got nothing");
+  EXPECT_EQ(ErrorOf([&] { MapToParams(YAML::Load("\"\": 2\n"), "top", src); }),
+            "w.yaml:1:1: top: expected a key name, got ''");
+  EXPECT_EQ(ErrorOf([&] { MapToParams(YAML::Load("? [a]\n: 2\n"), "", src); }),
+            "w.yaml:1:3: expected a key name, got a list");
 }
 
 TEST(ApplyOverride, SetsNestedValuesAndIndexesSequences) {

@@ -71,6 +71,8 @@ TEST(HumanModelFile, ErrorsSayWhereAndWhat) {
             "m.yaml:12:1: stochastics: unknown key 'stochastics'; did you mean stochastic?");
   EXPECT_EQ(ErrorOf(Replace(good, "ou_theta_s: 4", "ou_theta_s: four")),
             "m.yaml:12:26: stochastic.ou_theta_s: expected a number > 0, got 'four'");
+  // A profile without a name (the human_model fuzzer's finding: YAML::InvalidNode escaped).
+  EXPECT_EQ(ErrorOf(Replace(good, "  ZH: {", "  : {")), "m.yaml:11:3: profiles: expected a key name, got nothing");
 }
 
 TEST(HumanModelFile, NamesTheDriverOfARun) {
