@@ -38,15 +38,19 @@ struct Row {
   }
 };
 
-void Flatten(const Json& j, const std::string& prefix, std::vector<std::pair<std::string, double>>* out) {
+// metrics.json nests three deep; deeper objects (a damaged or hand-made file) are not
+// followed, so no file can exhaust the stack.
+void Flatten(const Json& j, const std::string& prefix, std::vector<std::pair<std::string, double>>* out,
+             int depth = 0) {
+  constexpr int kMaxDepth = 8;
   if (j.is_number()) {
     out->emplace_back(prefix, j.get<double>());
   } else if (j.is_null()) {
     out->emplace_back(prefix, INFINITY);  // metrics.json writes inf and nan as null
   } else if (j.is_object()) {
     for (const auto& [k, v] : j.items()) {
-      if (v.is_number() || v.is_object() || (v.is_null() && k != run_files::collision::kFirst)) {
-        Flatten(v, prefix.empty() ? k : prefix + "." + k, out);
+      if (v.is_number() || (v.is_object() && depth < kMaxDepth) || (v.is_null() && k != run_files::collision::kFirst)) {
+        Flatten(v, prefix.empty() ? k : prefix + "." + k, out, depth + 1);
       }
     }
   }

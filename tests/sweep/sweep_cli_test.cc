@@ -64,6 +64,16 @@ TEST(SweepCli, PlanRunGather) {
   EXPECT_EQ(sum["controllers"][0]["step_satisfaction"]["pooled"]["trials"], 4 * 20);
   EXPECT_TRUE(fs::exists(s / "plots" / "min_gap_av_hv_cdf.png"));
   EXPECT_NE(ReadFile(s / "summary.md").find("| nominal_mpc | 4/4 | – |"), std::string::npos) << ReadFile(s / "summary.md");
+
+  // A damaged metrics.json nested far deeper than a real one does not take gather down
+  // (objects are followed eight deep at most, so no file exhausts the stack).
+  std::string deep;
+  for (int i = 0; i < 200000; ++i) deep += "{\"a\":";
+  WriteText(dir / "runs" / "000000" / "metrics.json", deep + "1" + std::string(200000, '}'));
+  r = Mixsim("sweep gather " + dir.string() + " --no-plots");
+  EXPECT_EQ(r.code, 0) << r.out;
+  const CsvTable again = CsvTable::Read((s / "runs.csv").string());
+  EXPECT_EQ(again.Text(0, again.Find("min_gap_av_hv_m")), "");
 }
 
 TEST(SweepCli, AnInterruptedSweepResumesWithoutRunningAFinishedRunTwice) {
