@@ -5,6 +5,9 @@
 # Usage: scripts/fuzz.sh [seconds per target (60)] [runs per target (unbounded)] [target...]
 # MIXSIM_FUZZ_SEED fixes libFuzzer's seed (default 1): with a bounded number of runs the
 # inputs tried are then the same on every machine, so CI's verdict is reproducible.
+# MIXSIM_FUZZ_TIMEOUT (s per input, default 10) and MIXSIM_FUZZ_RSS_MB (default 2048): a
+# long local campaign wants 60 and 4096 (docs/reliability.md, "Fourth campaign": under
+# ASan the YAML targets' memory grows with the stack traces it keeps).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -27,7 +30,7 @@ for t in "${targets[@]}"; do
   case $t in world_loader | *_model) dict=(-dict=fuzz/world.dict) ;; esac
   echo "fuzz: $t for ${seconds}s (runs $runs)"
   if ! build/fuzz/bin/mixsim_fuzz_"$t" "${dict[@]}" -max_total_time="$seconds" -runs="$runs" \
-      -seed="${MIXSIM_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$scratch/$t/" \
+      -seed="${MIXSIM_FUZZ_SEED:-1}" -timeout="${MIXSIM_FUZZ_TIMEOUT:-10}" -rss_limit_mb="${MIXSIM_FUZZ_RSS_MB:-2048}" -print_final_stats=1 -artifact_prefix="$scratch/$t/" \
       "$scratch/$t/corpus" "fuzz/corpus/$t" >"$scratch/$t/log" 2>&1; then
     echo "fuzz: $t FAILED; log and input in $scratch/$t/" >&2
     tail -40 "$scratch/$t/log" >&2
