@@ -168,10 +168,16 @@ void ReadHv(const YAML::Node& node, const std::string& path, const Ctx& ctx, Wor
   }
 }
 
+// Where the last point's time is given: a ceiling that reaches too far blames it.
+struct LastTime {
+  SourceMark mark;
+  std::string path;
+};
+
 // A list of {t_s, v_mps} maps with strictly increasing times.
 std::vector<std::pair<double, double>> ReadSpeedPoints(ParamReader& r, const YAML::Node& node,
                                                         const std::string& path, const char* key,
-                                                        const Ctx& ctx) {
+                                                        const Ctx& ctx, LastTime* last) {
   std::vector<std::pair<double, double>> points;
   if (!r.Has(key)) return points;
   r.Use(key);
@@ -191,6 +197,9 @@ std::vector<std::pair<double, double>> ReadSpeedPoints(ParamReader& r, const YAM
                          "), got " + Num(t));
     }
     points.emplace_back(t, v);
+    for (const ParamEntry& e : sp.entries) {
+      if (e.key == "t_s") *last = LastTime{e.mark, ipath + ".t_s"};
+    }
   }
   return points;
 }
@@ -200,13 +209,14 @@ void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& c
   const Params p = MapToParams(node, path, ctx.src);
   ParamReader r(p);
   ReferenceSpec& ref = w->reference;
+  LastTime last;  // of the points; a CSV profile is blamed at `limit`
   ref.type = r.Choice("type", "steps", {"steps", "linear", "csv", "wltp"});
   if (ref.type == "steps") {
     const double initial = r.Double("initial_mps", 0.0, 0.0);
-    ref.profile = ReferenceProfile::Steps(initial, ReadSpeedPoints(r, node, path, "steps", ctx));
+    ref.profile = ReferenceProfile::Steps(initial, ReadSpeedPoints(r, node, path, "steps", ctx, &last));
   } else if (ref.type == "linear") {
     r.Require("points", "a list of at least two {t_s, v_mps} maps");
-    const auto points = ReadSpeedPoints(r, node, path, "points", ctx);
+    const auto points = ReadSpeedPoints(r, node, path, "points", ctx, &last);
     if (points.size() < 2) {
       r.Fail("points", "expected at least two {t_s, v_mps} maps, got " + std::to_string(points.size()));
     }
@@ -233,9 +243,12 @@ void ReadReference(const YAML::Node& node, const std::string& path, const Ctx& c
   // The ceiling is stored for every step up to the profile's last change.
   const double last_change_s = ref.profile.ConstantFromS();
   if (last_change_s / w->dt_s > static_cast<double>(limits::kMaxSteps)) {
-    r.Fail("limit", "expected a reference that stops changing within " + std::to_string(limits::kMaxSteps) +
-                        " steps (" + Num(static_cast<double>(limits::kMaxSteps) * w->dt_s) +
-                        " s at this dt_s) for a ceiling, got a change at t = " + Num(last_change_s) + " s");
+    const std::string what = "expected the last change of a reference with limit: ceiling within " +
+                             std::to_string(limits::kMaxSteps) + " steps (" +
+                             Num(static_cast<double>(limits::kMaxSteps) * w->dt_s) + " s at this dt_s), got t = " +
+                             Num(last_change_s) + " s";
+    if (last.path.empty()) r.Fail("limit", what);
+    throw ConfigError(last.mark, last.path, what);
   }
   ref.ceiling = SpeedCeiling::Shape(ref.profile, w->dt_s, -w->limits.a_min_mps2);
   if (ref.ceiling.MinMps() < w->limits.v_min_mps) {

@@ -232,13 +232,16 @@ TEST(WorldLoader, ReferenceLimitErrors) {
             "at every step, got 2 at t = 1 s; lower v_min_mps or set limit: none");
   // The ceiling is stored per step up to the last change: a change at 1.3e53 s (found by
   // the world_loader fuzzer: an out-of-range cast, then an impossible allocation) is a
-  // located error, as is one past the step limit at this dt_s.
+  // located error at that time, as is one past the step limit at this dt_s, or a --set.
   EXPECT_EQ(ErrorOf(Replace(WithCeiling(kWorld), "{t_s: 1, v_mps: 5}", "{t_s: 1.31111e+53, v_mps: 5}")),
-            "w.yaml:13:10: reference.limit: expected a reference that stops changing within 10000000 steps "
-            "(1e+06 s at this dt_s) for a ceiling, got a change at t = 1.31111e+53 s");
+            "w.yaml:16:13: reference.steps[0].t_s: expected the last change of a reference with limit: ceiling "
+            "within 10000000 steps (1e+06 s at this dt_s), got t = 1.31111e+53 s");
   EXPECT_EQ(ErrorOf(Replace(WithCeiling(kWorld), "{t_s: 1, v_mps: 5}", "{t_s: 2000000, v_mps: 5}")),
-            "w.yaml:13:10: reference.limit: expected a reference that stops changing within 10000000 steps "
-            "(1e+06 s at this dt_s) for a ceiling, got a change at t = 2e+06 s");
+            "w.yaml:16:13: reference.steps[0].t_s: expected the last change of a reference with limit: ceiling "
+            "within 10000000 steps (1e+06 s at this dt_s), got t = 2e+06 s");
+  EXPECT_EQ(ErrorOf(WithCeiling(kWorld), {"reference.steps.0.t_s=1e40"}),
+            "--set reference.steps[0].t_s: reference.steps[0].t_s: expected the last change of a reference with "
+            "limit: ceiling within 10000000 steps (1e+06 s at this dt_s), got t = 1e+40 s");
   EXPECT_NO_THROW(ParseWorld(Replace(kWorld, "{t_s: 1, v_mps: 5}", "{t_s: 1.31111e+53, v_mps: 5}"), "w.yaml", "."));
 }
 
