@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "common/csv.h"
-#include "common/limits.h"
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace mixsim {
 namespace {

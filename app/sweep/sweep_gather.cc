@@ -38,8 +38,8 @@ struct Row {
   }
 };
 
-// metrics.json nests three deep; deeper objects (a damaged or hand-made file) are not
-// followed, so no file can exhaust the stack.
+// metrics.json's objects nest two deep (first_collision inside the root); deeper ones
+// (a damaged or hand-made file) are not followed past 8, so no file exhausts the stack.
 void Flatten(const Json& j, const std::string& prefix, std::vector<std::pair<std::string, double>>* out,
              int depth = 0) {
   constexpr int kMaxDepth = 8;
