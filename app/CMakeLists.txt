@@ -24,5 +24,6 @@ add_executable(mixsim
   model_cli.cc
   model_commands.cc
   sweep_command.cc
+  diff_command.cc
 )
 target_link_libraries(mixsim PRIVATE mixsim_sweep CLI11::CLI11)

@@ -3,7 +3,8 @@
 // Exit codes (docs/reliability.md): 0 success, 2 bad input (world file, parameters,
 // plugin, arguments, malformed run files: ConfigError), 3 a run stopped at a
 // non-finite or impossible state (its files written), 4 a controller fault, 5 a sweep
-// with runs failed or missing (sweep run/resume/gather), 130 / 143 interrupted by SIGINT /
+// with runs failed or missing (sweep run/resume/gather), 6 two runs that differ beyond the
+// reproducibility contract (diff), 130 / 143 interrupted by SIGINT /
 // SIGTERM (temporaries removed), 1 an internal error.
 #pragma once
 
@@ -33,6 +34,7 @@ std::unique_ptr<CliCommand> MakeTrainCommand();     // app/model_cli.cc
 std::unique_ptr<CliCommand> MakeEvaluateCommand();  // app/model_cli.cc
 std::unique_ptr<CliCommand> MakeValidateCommand();  // app/validate_command.cc
 std::unique_ptr<CliCommand> MakeSweepCommand();     // app/sweep_command.cc
+std::unique_ptr<CliCommand> MakeDiffCommand();      // app/diff_command.cc
 
 // The world argument and the options every world-reading command shares.
 struct WorldArgs {
@@ -45,5 +47,6 @@ void AddWorldArgs(CLI::App* cmd, WorldArgs* a);
 void AddOutOption(CLI::App* cmd, std::string* dir, const std::string& description);
 
 inline constexpr int kExitInvalidState = 3;
+inline constexpr int kExitDiffer = 6;
 
 }  // namespace mixsim

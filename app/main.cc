@@ -30,6 +30,7 @@ int Main(int argc, char** argv) {
   commands.push_back(MakeEvaluateCommand());
   commands.push_back(MakeValidateCommand());
   commands.push_back(MakeSweepCommand());
+  commands.push_back(MakeDiffCommand());
   std::vector<CLI::App*> subcommands;
   for (const auto& c : commands) subcommands.push_back(c->Register(&app));
 

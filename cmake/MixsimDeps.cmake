@@ -2,6 +2,11 @@
 # discovery follows docs/platform-notes of the project (see README).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Eigen sizes its matrix-product blocks from the CPU's cache sizes, read with cpuid at
+# run time, and the blocking sets the order of the sums: the same build gave other
+# bits on a CPU with other caches (docs/reliability.md, "Reproducibility"). Without
+# cpuid it takes its fixed defaults on every machine.
+target_compile_definitions(Eigen3::Eigen INTERFACE EIGEN_NO_CPUID)
 find_package(yaml-cpp REQUIRED)
 if(NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)

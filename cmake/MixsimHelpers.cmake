@@ -18,10 +18,11 @@ function(mixsim_add_controller name)
   set_property(GLOBAL APPEND PROPERTY MIXSIM_CONTROLLERS ${target})
 endfunction()
 
-# mixsim_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
-# One GoogleTest executable per test source group, registered with ctest.
+# mixsim_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [MANUAL])
+# One GoogleTest executable per test source group, registered with ctest (MANUAL: built
+# only, for a script that runs it in an environment of its own).
 function(mixsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "MANUAL" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -31,6 +32,9 @@ function(mixsim_add_test name)
   get_property(plugins GLOBAL PROPERTY MIXSIM_CONTROLLERS)
   if(plugins)
     add_dependencies(${name} ${plugins})
+  endif()
+  if(ARG_MANUAL)
+    return()
   endif()
   add_test(NAME ${name} COMMAND ${name} --gtest_brief=1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

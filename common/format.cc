@@ -27,6 +27,14 @@ std::string FormatFixed(double v, int decimals) {
   return s;
 }
 
+std::string FormatSignificant(double v, int digits) {
+  if (!std::isfinite(v)) return NonFinite(v);
+  if (v == 0.0) return "0";
+  char buf[64];
+  const auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+  return std::string(buf, p);
+}
+
 std::string QuoteYaml(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {

@@ -13,6 +13,10 @@ std::string FormatShortest(double v);
 // for the non-finite; "-0.00" is printed as "0.00". Locale-independent.
 std::string FormatFixed(double v, int decimals);
 
+// `digits` significant digits, %g-style ("1.2e-06", "0.0099"); "nan", "inf", "-inf" for
+// the non-finite. Locale-independent.
+std::string FormatSignificant(double v, int digits);
+
 // `s` as a double-quoted YAML (and JSON-compatible) scalar: '"' and '\\' escaped.
 std::string QuoteYaml(const std::string& s);
 

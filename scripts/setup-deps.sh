@@ -23,6 +23,8 @@ packages=(
   fonts-dejavu-core
   # plots and checking videos (ffprobe)
   gnuplot-nox ffmpeg
+  # the cpu stage of scripts/test.sh runs the golden tests on an emulated CPU (scripts/cpu_check.sh)
+  qemu-user
   # sweeps on Slurm (issue 13): the tests start a throw-away one-node cluster (tests/sweep/)
   slurmctld slurmd slurm-client munge
 )

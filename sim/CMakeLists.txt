@@ -21,6 +21,7 @@ add_library(mixsim_sim STATIC
   output.cc
   runner.cc
   comparison.cc
+  run_diff.cc
   bullet/presets.cc
   bullet/drivetrain.cc
   bullet/accel_controller.cc

@@ -159,6 +159,7 @@ std::vector<MetricDef> MakeBuiltin() {
   d = {};
   d.key = "controller_time_s", d.label = "controller time", d.unit = "s", d.shape = MetricShape::kStats;
   d.display_scale = 1e3, d.display_unit = "ms", d.decimals = 3, d.section = ReportSection::kTiming;
+  d.wall_clock = true;
   d.values = [](const RunMetrics& m) {
     const TimingStats& t = m.controller_time;
     return std::vector<double>{t.mean_s, t.max_s, t.std_s, t.p99_s};
@@ -206,6 +207,7 @@ std::vector<MetricDef> MakeBuiltin() {
 
   d = {};
   d.key = "wall_time_s", d.label = "wall time", d.unit = "s", d.in_table = false;
+  d.wall_clock = true;
   d.values = [](const RunMetrics& m) { return One(m.wall_time_s); };
   add(d);
   return l;
@@ -216,6 +218,14 @@ std::vector<MetricDef> MakeBuiltin() {
 const std::vector<MetricDef>& BuiltinMetrics() {
   static const std::vector<MetricDef> list = MakeBuiltin();
   return list;
+}
+
+std::set<std::string> WallClockMetricKeys(const std::vector<MetricDef>& metrics) {
+  std::set<std::string> keys;
+  for (const MetricDef& d : metrics) {
+    if (d.wall_clock) keys.insert(d.key);
+  }
+  return keys;
 }
 
 std::vector<std::string> MetricEntryNames(const MetricDef& d, const std::vector<std::string>& vehicles) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct MetricDef {
   int decimals = 2;
   MetricSummary summary = MetricSummary::kEach;
   bool in_table = true;  // the terminal table
+  // A wall-clock time of the machine that ran it, not a result of the world: the only
+  // values the reproducibility contract leaves out (common/reproducibility.h).
+  bool wall_clock = false;
   ReportSection section = ReportSection::kNone;
   std::string non_finite_text = "-";  // what tables show for inf / nan
   // The values: one, one per vehicle, one per pair, or mean/max/std/p99. Empty when the
@@ -57,6 +61,10 @@ struct MetricDef {
 };
 
 const std::vector<MetricDef>& BuiltinMetrics();
+
+// The metrics.json keys of the wall_clock metrics: `mixsim diff` and the golden tests
+// compare every other key.
+std::set<std::string> WallClockMetricKeys(const std::vector<MetricDef>& metrics = BuiltinMetrics());
 
 // The names of a metric's entries: the vehicles, the pairs, mean/max/std/p99, or
 // {key} for a scalar.

@@ -102,8 +102,9 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
   const std::vector<double> g = Gaps(before);
-  if (*std::min_element(g.begin(), g.end()) < world_->delta_m) ++steps_below_delta_;
-  if (g.back() < world_->delta_m) ++steps_av_hv_below_delta_;
+  const double below = world_->delta_m - kBelowDeltaMargin_m;
+  if (*std::min_element(g.begin(), g.end()) < below) ++steps_below_delta_;
+  if (g.back() < below) ++steps_av_hv_below_delta_;
   controller_times_.push_back(rec.controller_time_s);
   if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;  // solved_with_slack is a success
   if (rec.diagnostics.status == SolveStatus::kSolvedWithSlack) ++m_.slack_steps;

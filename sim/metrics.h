@@ -18,12 +18,19 @@ struct TimingStats {
 // Population standard deviation; p99 by the nearest-rank method.
 TimingStats ComputeTimingStats(std::vector<double> samples_s);
 
+// A gap counts as below Δ when it is below Δ by more than this. A controller whose
+// constraint is active holds the gap at Δ to its solver's tolerance (1e-8 m above or
+// below), so a strict `gap < Δ` would count solver noise, and flip with the last bit of
+// a libm result (docs/reliability.md, "Reproducibility"); 1 µm is the contract's
+// tolerance for a length, far below anything a vehicle can resolve.
+inline constexpr double kBelowDeltaMargin_m = 1e-6;
+
 struct RunMetrics {
   std::vector<double> distance_m;  // av1..avN, then hv
   double min_gap_av_av_m = 0.0;    // over all AV pairs and states (inf with one AV)
   double min_gap_av_hv_m = 0.0;
   std::vector<double> min_gap_m;   // per consecutive pair, front to back
-  double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ
+  double time_below_delta_s = 0.0; // time during which any consecutive gap < Δ (kBelowDeltaMargin_m)
   double time_below_delta_av_hv_s = 0.0;  // time during which the last AV-HV gap < Δ
   // Σ_k slack_max_m · dt over the steps: how much AV-HV gap slack the plans needed, m·s.
   double slack_integral_m_s = 0.0;

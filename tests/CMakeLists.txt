@@ -17,6 +17,12 @@ mixsim_add_test(plugin_loader_test SOURCES sim/plugin_loader_test.cc LIBS mixsim
 # closed_loop: whole shipped worlds run to the end (minutes under the sanitizers, docs/reliability.md).
 mixsim_add_test(simulation_test SOURCES sim/simulation_test.cc LIBS mixsim_sim LABELS closed_loop)
 mixsim_add_test(hv_limits_test SOURCES sim/hv_limits_test.cc LIBS mixsim_sim LABELS slow)
+# golden: shipped worlds against committed quantities within the reproducibility contract
+# (scripts/cpu_check.sh runs this label again with the CPU's optional paths switched off).
+mixsim_add_test(golden_test SOURCES sim/golden_test.cc LIBS mixsim_sim LABELS "closed_loop;golden")
+# The deliberately CPU-dependent self-test of scripts/cpu_check.sh (not in ctest).
+mixsim_add_test(cpu_canary_test SOURCES sim/cpu_canary_test.cc LIBS mixsim_sim mixsim_render MANUAL)
+mixsim_add_test(reproducibility_test SOURCES common/reproducibility_test.cc LIBS mixsim_common)
 mixsim_add_test(cli_test SOURCES app/cli_test.cc LIBS mixsim_sim)
 add_dependencies(cli_test mixsim)
 

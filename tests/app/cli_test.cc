@@ -254,4 +254,43 @@ TEST_F(Cli, SameWorldGivesByteIdenticalFiles) {
   EXPECT_EQ(without_clock("a"), without_clock("b"));
 }
 
+// `mixsim diff`: two runs of one world agree byte for byte; a number moved beyond its
+// tolerance is named with its row and column (exit 6); another set-up is said to be one.
+TEST_F(Cli, DiffSaysWhetherTwoRunsAgreeWithinTheContract) {
+  const std::string w = World("w.yaml", kAccWorld);
+  const std::string a = (dir_ / "a").string(), b = (dir_ / "b").string(), c = (dir_ / "c").string();
+  ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + a).code, 0);
+  ASSERT_EQ(Mixsim("run " + w + " --quiet --out " + b).code, 0);
+  ASSERT_EQ(Mixsim("run " + w + " --quiet --set seed=2 --out " + c).code, 0);
+  Result r = Mixsim("diff " + a + " " + b);
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, a + " and " + b + " agree byte for byte: trajectory.csv (51 rows, 20 columns), metrics.json (but "
+                   "its wall-clock times)\n");
+
+  // av1_p_m at t = 1 s (line 12) moved by 2e-6 m: beyond its tolerance of 1e-6 m.
+  const fs::path t = dir_ / "b" / "trajectory.csv";
+  std::string csv = mixsim::testing::ReadFile(t);
+  std::size_t line = 0;
+  for (int i = 0; i < 11; ++i) line = csv.find('\n', line) + 1;
+  const std::size_t f0 = csv.find(',', csv.find(',', line) + 1) + 1, f1 = csv.find(',', f0);
+  const std::string was = csv.substr(f0, f1 - f0);
+  const std::string moved = std::to_string(std::stod(was) + 2e-6);
+  std::ofstream(t, std::ios::binary) << csv.replace(f0, f1 - f0, moved);
+  r = Mixsim("diff " + a + " " + b);
+  EXPECT_EQ(r.code, 6);
+  EXPECT_EQ(r.out, a + "/trajectory.csv:12:" + std::to_string(f0 - line + 1) + ": av1_p_m at t_s = 1: expected " +
+                       moved + " within 1e-06 (" + b + "/trajectory.csv:12:" + std::to_string(f0 - line + 1) +
+                       "), got " + was + " (off by 2e-06)\n" + a + " and " + b +
+                       " differ beyond the reproducibility contract (docs/reliability.md, \"Reproducibility\")\n");
+
+  r = Mixsim("diff " + a + " " + c);
+  EXPECT_EQ(r.code, 6);
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            a + "/manifest.json: overrides: expected [seed=2] (" + c + "/manifest.json), got []: the runs are of "
+                "different set-ups");
+  r = Mixsim("diff " + a + " " + dir_.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, dir_.string() + "/manifest.json: cannot read the file\n");
+}
+
 }  // namespace

@@ -28,5 +28,12 @@ TEST(FormatFixed, DigitsAfterThePoint) {
   EXPECT_EQ(FormatFixed(1e300, 1).size(), 303u);
 }
 
+TEST(FormatSignificant, GeneralFormWithTheDigits) {
+  EXPECT_EQ(FormatSignificant(0.0099996, 2), "0.01");
+  EXPECT_EQ(FormatSignificant(1.23456e-6, 2), "1.2e-06");
+  EXPECT_EQ(FormatSignificant(-0.0, 2), "0");
+  EXPECT_EQ(FormatSignificant(std::numeric_limits<double>::quiet_NaN(), 2), "nan");
+}
+
 }  // namespace
 }  // namespace mixsim

@@ -72,6 +72,15 @@ Eigen::VectorXd Targets(const Eigen::MatrixXd& x) {
   return y;
 }
 
+// Eigen sizes its matrix-product blocks from the cache sizes: they must be its fixed
+// defaults, not what cpuid says of this CPU, or a product's rounding follows the CPU
+// (EIGEN_NO_CPUID, cmake/MixsimDeps.cmake; docs/reliability.md, "Reproducibility").
+TEST(Eigen, BlocksProductsWithFixedCacheSizesNotTheCpus) {
+  EXPECT_EQ(Eigen::l1CacheSize(), 32 * 1024);
+  EXPECT_EQ(Eigen::l2CacheSize(), 256 * 1024);
+  EXPECT_EQ(Eigen::l3CacheSize(), 2 * 1024 * 1024);
+}
+
 TEST(GpHyperparameters, KernelAndLogRoundTrip) {
   const GpHyperparameters h = Hyp(1.5, 0.5, 2.0, 0.1);
   const Eigen::Vector2d a(1.0, 2.0), b(0.2, 2.3);

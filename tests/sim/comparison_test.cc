@@ -2,10 +2,11 @@
 // human) as a CI regression check.
 //
 // Expected figures: what this build produced on Debian 12 (Ipopt 3.11.9 + MUMPS, GCC 12,
-// -ffp-contract=off) when the check was written. The runs are deterministic, so on this
-// platform they reproduce to the last digit; the tolerances (1 % of a distance, 0.1 m of
-// a gap) only absorb floating-point differences from another compiler, BLAS or Ipopt
-// build, and are far below the effects compared (0.7 m and more between controllers).
+// -ffp-contract=off) when the check was written. The runs are deterministic on one
+// machine; the tolerances (1 % of a distance, 0.1 m of a gap) absorb the last-bit
+// differences of other CPUs (docs/reliability.md, "Reproducibility"), another compiler,
+// BLAS or Ipopt build, and are far below the effects compared (0.7 m and more between
+// controllers).
 // The properties the paper claims are checked as such, not through the numbers.
 #include "sim/comparison.h"
 

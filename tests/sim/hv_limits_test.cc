@@ -1,6 +1,6 @@
-// hv.limits: what the HV's vehicle delivers whatever its driver asks (issue 10), on the
-// kinematic plant (closed form), in closed loop with a sampled human over 100 seeds, and
-// the golden that the paper's arx_gp human is unchanged with `hv.limits: none`.
+// hv.limits: what the HV's vehicle delivers whatever its driver asks, on the
+// kinematic plant (closed form) and in closed loop with a sampled human over 100 seeds.
+// That the paper's arx_gp human (`hv.limits: none`) drives as before is golden_test's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +10,6 @@
 
 #include "common/csv.h"
 #include "common/error.h"
-#include "common/sha256.h"
 #include "sim/kinematic_plant.h"
 #include "sim/runner.h"
 #include "sim/world_loader.h"
@@ -196,28 +195,6 @@ TEST(HvLimits, SampledHumansStayWithinTheLimitsOnBullet) {
     EXPECT_LE(r.max_a, lim.a_max_mps2) << "seed " << seed;
     EXPECT_GE(r.min_a, lim.a_min_mps2) << "seed " << seed;
     EXPECT_LE(r.max_abs_jerk, 1.02 * lim.jerk_max_mps3) << "seed " << seed;
-  }
-}
-
-// The paper's arx_gp human reproduces the trajectories of the build before hv.limits
-// existed, byte for byte, when the limits are off. The hashes are `sha256sum` of
-// trajectory.csv from `mixsim run worlds/paper/<w>.yaml --out /tmp/x` (Debian 12,
-// GCC 12, -ffp-contract=off); update only on a reviewed change. Last reviewed: issue 11,
-// where the only change to these files is the solver_status of the steps whose plan
-// needed AV-HV slack (5 and 10 rows: "optimal" became "solved_with_slack"); every
-// number is as at commit a68e50c.
-TEST(HvLimits, ArxGpWithoutLimitsReproducesTheTrajectoriesOfBefore) {
-  const struct {
-    const char* world;
-    const char* sha256;
-  } golden[] = {
-      {"emergency_braking", "281719441f864ccfcaae849f9eba306dd4c5999a7d7768526d261d580b992813"},
-      {"wltp", "c5e30a1bc4f1e9c9dec938710bc1c9293a8ae11602b0010197c2c7e3c83221b1"},
-  };
-  for (const auto& g : golden) {
-    const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/paper/" + g.world + ".yaml",
-                                  {"hv.limits=none"});
-    EXPECT_EQ(Sha256Hex(RunWorld(w, kPlugins).files.at("trajectory.csv")), g.sha256) << g.world;
   }
 }
 

@@ -80,6 +80,22 @@ TEST(Metrics, TimeBelowDeltaForAnyGapAndForTheAvHvGap) {
   EXPECT_DOUBLE_EQ(m.metrics().time_below_delta_av_hv_s, 1 * 0.5);
 }
 
+// A gap the solver holds at Δ to within kBelowDeltaMargin_m is not below it; 2 µm under is.
+TEST(Metrics, AGapWithinTheMarginOfDeltaIsNotBelowIt) {
+  std::string text = kWorld;
+  text.replace(text.find("  length_m: 5\n"), 13, "  length_m: 5\n  delta_m: 10\n");
+  const WorldSpec w = ParseWorld(text, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -30 + 5e-7}, {10, 10, 10}, {0, 0, 0});  // AV-HV gap 10 - 5e-7
+  const SimState s1 = At(1, {5, -15, -25 + 2e-6}, {10, 10, 10}, {0, 0, 0});  // 10 - 2e-6
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnStep(s1, rec);
+  m.OnEnd(At(2, {10, -10, -20}, {10, 10, 10}, {0, 0, 0}));
+  EXPECT_DOUBLE_EQ(m.metrics().time_below_delta_av_hv_s, 1 * 0.5);
+}
+
 TEST(Metrics, ContactFlagsDecideCollisionsWhenPresent) {
   const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
   MetricsCollector m;

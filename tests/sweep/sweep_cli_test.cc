@@ -38,6 +38,12 @@ TEST(SweepCli, PlanRunGather) {
   EXPECT_EQ(CompleteRuns(dir, 8), 8);
   r = Mixsim("sweep status " + dir.string());
   EXPECT_EQ(r.out, dir.string() + ": 8 runs: 8 complete, 0 failed, 0 pending\n");
+  // A sweep's run is the single run of its world and overrides, byte for byte.
+  r = Mixsim("run " + std::string(MIXSIM_SOURCE_DIR) +
+             "/worlds/emergency_braking.yaml --quiet --set duration_s=2 --set hv.driver.mode=sample --set seed=2 "
+             "--set controller.name=gp_mpc --out " + (t / "single").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(ReadFile(t / "single" / "trajectory.csv"), ReadFile(dir / "runs" / "000005" / "trajectory.csv"));
   // Nothing to do the second time, and nothing run again.
   r = Mixsim("sweep run " + dir.string());
   EXPECT_EQ(r.code, 0);
