@@ -9,6 +9,11 @@
 namespace mixsim {
 namespace {
 
+// A variance that rounding left a hair below zero is zero; a NaN stays NaN, so a caller
+// sees a fault (an input that is not finite) instead of no uncertainty at all.
+double NonNegative(double var) { return var < 0.0 ? 0.0 : var; }
+
+
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("gp: " + what);
 }
@@ -168,7 +173,7 @@ GpPrediction ExactGp::Predict(std::span<const double> x, GpWorkspace* ws) const 
   p.mean = ws->k.dot(alpha_);  // (7a)
   // (7b) as k** - |L^-1 k_*|^2; the solve runs in place on the workspace (no allocation).
   chol_.triangularView<Eigen::Lower>().solveInPlace(ws->k);
-  p.latent_var = std::max(0.0, hyp_.signal_std * hyp_.signal_std - ws->k.squaredNorm());
+  p.latent_var = NonNegative(hyp_.signal_std * hyp_.signal_std - ws->k.squaredNorm());
   return p;
 }
 
@@ -250,7 +255,7 @@ GpPrediction FitcGp::Predict(std::span<const double> x, GpWorkspace* ws) const {
     for (int i = j + 1; i < m; ++i) s += bj[i] * k[i];
     quad += k[j] * s;
   }
-  p.latent_var = std::max(0.0, hyp_.signal_std * hyp_.signal_std - 2.0 * quad);
+  p.latent_var = NonNegative(hyp_.signal_std * hyp_.signal_std - 2.0 * quad);
   return p;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/format.h"
 #include "controllers/mpc/fallback.h"
 #include "controllers/mpc/feasibility.h"
 
@@ -23,6 +24,24 @@ QpSolverOptions SolverOptions(const MpcConfig& cfg) {
   o.tol = cfg.tol;
   o.max_iter = cfg.max_iter;
   return o;
+}
+
+// A prediction of the human that is not a number (a GP fed a non-finite input, a model
+// gone wrong) must not become "no uncertainty": it is a fault of this step.
+void RequireFinite(const HvCorrection& hv, int n) {
+  auto check = [n](const std::vector<double>& v, const char* what) {
+    for (int i = 0; i < static_cast<int>(v.size()) && i < n; ++i) {
+      if (!std::isfinite(v[i])) {
+        throw std::domain_error(std::string("the HV prediction is not finite: ") + what + " at step " +
+                                std::to_string(i + 1) + " is " + FormatShortest(v[i]));
+      }
+    }
+  };
+  check(hv.mean_offset_mps, "GP mean");
+  check(hv.variance_m2ps2, "GP variance");
+  check(hv.driver.p_m, "position");
+  check(hv.driver.p_var_m2, "position variance");
+  check(hv.driver.dp_du, "sensitivity");
 }
 
 }  // namespace
@@ -110,12 +129,23 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
       predictor_->Predict(obs, NominalLastAvAccel(), &driver_hv_.driver);
       used = &driver_hv_;
     }
+    RequireFinite(*used, cfg_.horizon_steps);
     StepUnchecked(obs, *used, cmd, diag);
     for (double& a : cmd->av_a_mps2) a = std::clamp(a, ctx_.limits.a_min_mps2, ctx_.limits.a_max_mps2);
   } catch (const std::exception& e) {
+    // Whatever threw, the step still gets a command from the fallback (or, should that
+    // throw too, coasting), never what was half written.
     diag->status = SolveStatus::kFailed;
-    diag->fallback_used = true;
     diag->message = std::string("mpc exception: ") + e.what();
+    cmd->av_a_mps2.assign(ctx_.num_avs, 0.0);
+    try {
+      ApplyFallback(obs, cmd, diag);
+    } catch (const std::exception& again) {
+      cmd->av_a_mps2.assign(ctx_.num_avs, 0.0);
+      diag->fallback_used = true;
+      diag->message += std::string("; fallback failed too (") + again.what() + "): coasting";
+    }
+    for (double& a : cmd->av_a_mps2) a = std::clamp(a, ctx_.limits.a_min_mps2, ctx_.limits.a_max_mps2);
   }
 }
 

@@ -141,6 +141,18 @@ TEST(FitcGp, MatchesDenseFitcFormula) {
   }
 }
 
+// A non-finite input gives a non-finite variance, never a silent zero (no tightening).
+TEST(Gp, ANonFiniteInputGivesANonFiniteVarianceNotZero) {
+  const GpHyperparameters h = Hyp(1.3, 0.8, 1.7, 0.2);
+  const Eigen::MatrixXd x = GridPoints(4, 1.0, 7);
+  const Eigen::VectorXd y = Targets(x);
+  Eigen::MatrixXd z(2, 2);
+  z << 0.5, 10.5, 2.5, 11.0;
+  const Eigen::Vector2d q(std::nan(""), 11.0);
+  EXPECT_TRUE(std::isnan(ExactGp(h, x, y).Predict(AsSpan(q)).latent_var));
+  EXPECT_TRUE(std::isnan(FitcGp(h, x, y, z, FitcOptions{0.0}).Predict(AsSpan(q)).latent_var));
+}
+
 // With Z = X, Q_nn = K_nn and Lambda = sigma_n^2 I: FITC is the exact GP.
 TEST(FitcGp, EqualsExactGpWhenInducingSetIsTrainingSet) {
   const GpHyperparameters h = Hyp(1.1, 0.9, 1.4, 0.3);

@@ -471,6 +471,33 @@ TEST(PlatoonMpcInfeasible, FailureAfterAPlanAppliesTheShiftedPlan) {
   EXPECT_EQ(mpc.plan_age_steps(), 1);
 }
 
+// Whatever throws inside a step (here: a GP variance that is not a number, which must
+// not read as "no uncertainty"), the fallback is applied, not left unwritten.
+TEST(PlatoonMpcInfeasible, AnExceptionAppliesTheFallback) {
+  const ControllerContext ctx = Context(2);
+  PlatoonMpc mpc(ctx, Config(6));
+  const Observation obs = Cruise(2, 6, 20.0, 12.0, 15.0, 22.0);
+  ASSERT_EQ(StepOnce(&mpc, obs).diag.status, SolveStatus::kOptimal);
+  const std::vector<double> plan = mpc.last_plan()->accel_mps2;
+  Observation next = obs;
+  for (int n = 0; n < 2; ++n) {
+    next.av_p_m[n] += 0.1 * obs.av_v_mps[n];
+    next.av_v_mps[n] += 0.1 * plan[n * 6];
+  }
+  next.hv_p_m += 0.1 * obs.hv_v_mps;
+  HvCorrection hv;
+  hv.variance_m2ps2.assign(6, 0.1);
+  hv.variance_m2ps2[2] = std::nan("");
+  const Solved s = StepOnce(&mpc, next, hv);
+  EXPECT_EQ(s.diag.status, SolveStatus::kFailed);
+  EXPECT_TRUE(s.diag.fallback_used);
+  EXPECT_EQ(s.diag.message,
+            "mpc exception: the HV prediction is not finite: GP variance at step 3 is nan; fallback: previous plan "
+            "shifted by 1 steps");
+  EXPECT_EQ(s.cmd.av_a_mps2[0], plan[1]);
+  EXPECT_EQ(s.cmd.av_a_mps2[1], plan[7]);
+}
+
 TEST(PlatoonMpcInfeasible, MalformedObservationDoesNotThrow) {
   PlatoonMpc mpc(Context(2), Config(6));
   Observation obs = Cruise(1, 6, 20.0, 12.0, 15.0, 20.0);  // one AV for a two-AV controller
