@@ -17,5 +17,7 @@ inline constexpr double kMaxTrackLengthM = 100'000.0;         // plant.road.trac
 inline constexpr std::int64_t kMaxClipFrames = 1'000'000;     // a clip's frames (9 h at 30 fps)
 inline constexpr double kMaxSpeedMps = 1000.0;                // a state faster than this stops the run
 inline constexpr std::int64_t kMaxSweepRuns = 1'000'000;      // the runs of one sweep plan
+inline constexpr double kMaxSensorGapStdM = 10.0;             // sensing.gap_std_m
+inline constexpr double kMaxSensorSpeedStdMps = 10.0;         // sensing.speed_std_mps
 
 }  // namespace mixsim::limits

@@ -28,6 +28,7 @@ constexpr const char* kController = "controller";
 constexpr const char* kName = "name";
 constexpr const char* kVersion = "version";
 constexpr const char* kPlugin = "plugin";
+constexpr const char* kOracle = "oracle";
 constexpr const char* kFiles = "files";
 constexpr const char* kSha256 = "sha256";
 constexpr const char* kBytes = "bytes";
@@ -168,7 +169,8 @@ std::string ManifestToJson(const Manifest& m) {
   j[kSeed] = m.seed;
   j[kDeltaM] = m.delta_m;  // nlohmann writes a non-finite double as null
   j[kPlant] = m.plant;
-  j[kController] = Json{{kName, m.controller_name}, {kVersion, m.controller_version}, {kPlugin, m.plugin_file}};
+  j[kController] = Json{{kName, m.controller_name}, {kVersion, m.controller_version}, {kPlugin, m.plugin_file},
+                        {kOracle, m.oracle}};
   Json files = Json::array();
   for (const ManifestFile& f : m.files) files.push_back(Json{{kName, f.name}, {kSha256, f.sha256}, {kBytes, f.bytes}});
   j[kFiles] = std::move(files);
@@ -201,6 +203,14 @@ Manifest ParseManifest(const std::string& text, const std::string& source) {
   m.controller_name = String(c, kName, source, kController);
   m.controller_version = String(c, kVersion, source, kController);
   m.plugin_file = String(c, kPlugin, source, kController);
+  // Optional: manifests written before the oracle diagnostic existed have none.
+  if (c.is_object() && c.contains(kOracle)) {
+    if (!c.at(kOracle).is_boolean()) {
+      throw ConfigError(SourceMark{source, 0, 0}, std::string(kController) + "." + kOracle,
+                        std::string("expected true or false, got ") + TypeName(c.at(kOracle)));
+    }
+    m.oracle = c.at(kOracle).get<bool>();
+  }
   for (const Json& o : Get(j, kOverrides, source, "")) {
     if (!o.is_string()) throw ConfigError(SourceMark{source, 0, 0}, kOverrides, "expected strings");
     m.overrides.push_back(o.get<std::string>());

@@ -114,6 +114,7 @@ struct Manifest {
   std::string plant;
   std::string controller_name, controller_version;
   std::string plugin_file;  // file name only: the absolute path would break reproducibility
+  bool oracle = false;      // the controller was handed the true human (hv_prediction: oracle)
   std::vector<ManifestFile> files;  // sorted by name
 };
 std::string ManifestToJson(const Manifest& m);

@@ -2,7 +2,8 @@
 # One folder per driver type (arx/, arx_gp/, idm/, gap_learned/), each an entry of the factory table in
 # driver_factory.cc; gp*, hitl_data are shared by the learned types.
 add_library(mixsim_models STATIC
-  driver_factory.cc
+  driver_factory.cc human_prior.cc
+  residual_gp/residual_gp.cc residual_gp/online_residual.cc
   arx.cc arx/arx_driver.cc arx/driver_type.cc)
 target_include_directories(mixsim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mixsim_models PUBLIC mixsim_common Eigen3::Eigen)
@@ -21,6 +22,7 @@ target_sources(mixsim_models PRIVATE
   idm/idm_driver.cc idm/idm_params_io.cc idm/model_file.cc idm/driver_type.cc idm/training.cc
   idm/evaluation.cc
   gap_learned/correction.cc gap_learned/gap_learned_driver.cc gap_learned/model_file.cc
-  gap_learned/driver_type.cc gap_learned/training.cc gap_learned/evaluation.cc)
+  gap_learned/driver_type.cc gap_learned/training.cc gap_learned/evaluation.cc
+  residual_gp/model_file.cc residual_gp/training.cc)
 target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp
   nlohmann_json::nlohmann_json)

@@ -68,14 +68,9 @@ std::unique_ptr<const DriverModel> MakeDriver(const DriverSpec& spec, std::uint6
   return Checked(spec).make(*spec.config, seed);
 }
 
-std::unique_ptr<const DriverModel> MakeMeanDriver(const DriverSpec& spec, std::uint64_t seed) {
+std::shared_ptr<const IdmHuman> DriverAsIdmHuman(const DriverSpec& spec, std::uint64_t seed) {
   const DriverType& t = Checked(spec);
-  return t.make_mean ? t.make_mean(*spec.config, seed) : t.make(*spec.config, seed);
-}
-
-AccelDisturbance DriverDisturbance(const DriverSpec& spec) {
-  const DriverType& t = Checked(spec);
-  return t.disturbance ? t.disturbance(*spec.config) : AccelDisturbance{};
+  return t.idm_human ? t.idm_human(*spec.config, seed) : nullptr;
 }
 
 }  // namespace mixsim

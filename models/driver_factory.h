@@ -16,6 +16,7 @@
 
 #include "common/params.h"
 #include "models/driver_model.h"
+#include "models/idm/idm_driver.h"
 
 namespace mixsim {
 
@@ -37,12 +38,11 @@ struct DriverType {
   std::shared_ptr<const DriverConfig> (*read)(ParamReader* reader);
   // `seed`: the world's, for a driver with a random stream.
   std::unique_ptr<const DriverModel> (*make)(const DriverConfig& config, std::uint64_t seed);
-  // Optional, for controllers that predict the human (controllers/mpc/hv_predictor.h):
-  // the driver's mean behaviour (its random part off; for a sampled profile, the pooled
-  // one, since a controller cannot know which human it follows), and that random part.
-  // Null: `make` is already deterministic, and there is no disturbance.
-  std::unique_ptr<const DriverModel> (*make_mean)(const DriverConfig& config, std::uint64_t seed) = nullptr;
-  AccelDisturbance (*disturbance)(const DriverConfig& config) = nullptr;
+  // Optional, for the oracle diagnostic of a controller (hv_prediction: oracle,
+  // controllers/README.md): the human this config drives with `seed`, as an IDM-family
+  // predictor models it: its drawn profile (not its random stream). Null: the type is not
+  // of the IDM family, and no controller can be its oracle.
+  std::shared_ptr<const IdmHuman> (*idm_human)(const DriverConfig& config, std::uint64_t seed) = nullptr;
 };
 
 // The table, in the order docs/worlds.md lists the types.
@@ -56,8 +56,7 @@ DriverSpec ReadDriverSpec(const Params& params);
 DriverSpec DefaultDriverSpec();
 
 std::unique_ptr<const DriverModel> MakeDriver(const DriverSpec& spec, std::uint64_t seed);
-// The type's make_mean and disturbance, or make and no disturbance.
-std::unique_ptr<const DriverModel> MakeMeanDriver(const DriverSpec& spec, std::uint64_t seed);
-AccelDisturbance DriverDisturbance(const DriverSpec& spec);
+// The type's idm_human, or null.
+std::shared_ptr<const IdmHuman> DriverAsIdmHuman(const DriverSpec& spec, std::uint64_t seed);
 
 }  // namespace mixsim

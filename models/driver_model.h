@@ -34,14 +34,6 @@ struct DesiredMotion {
   double a_mps2 = 0.0;
 };
 
-// A driver's random part as a predictor models it: an acceleration disturbance
-// sigma * eta with eta an Ornstein-Uhlenbeck process of unit stationary variance and
-// correlation time theta (models/idm/idm_driver.h). sigma = 0: deterministic.
-struct AccelDisturbance {
-  double theta_s = 1.0;
-  double sigma_mps2 = 0.0;
-};
-
 // Everything a driver remembers between steps. `memory` is laid out by the driver
 // type (each documents its own), `rng` is the driver's own random stream.
 struct DriverState {

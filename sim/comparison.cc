@@ -51,7 +51,8 @@ void SectionTable(std::ostringstream& o, const Section& s, const WorldSpec& worl
   o << "\n";
   const double base = MeanTime(runs.front().metrics);
   for (const ComparisonEntry& r : runs) {
-    std::vector<std::string> row = {r.controller}, paper = {r.controller + " (paper)"};
+    std::vector<std::string> row = {ControllerLabel(world.WithController(r.controller))},
+                             paper = {r.controller + " (paper)"};
     bool any_paper = false;
     const auto p = world.paper.find(r.controller);
     for (const MetricDef* d : defs) {

@@ -133,6 +133,7 @@ run_files::Manifest MakeManifest(const WorldSpec& world, const ManifestInfo& inf
   m.controller_name = info.controller_name;
   m.controller_version = info.controller_version;
   m.plugin_file = info.plugin_file;
+  m.oracle = world.OracleRequested();
   return m;
 }
 
@@ -140,7 +141,7 @@ std::string MetricsTable(const WorldSpec& world, const RunMetrics& m, const std:
   const std::vector<std::string> vehicles = run_files::VehicleNames(world.NumAvs());
   const auto paper_it = world.paper.find(world.controller.name);
   const PaperValues* paper = paper_it == world.paper.end() ? nullptr : &paper_it->second;
-  std::string o = world.name + " | controller " + world.controller.name + " | plant " + world.plant.type + " | " +
+  std::string o = world.name + " | controller " + ControllerLabel(world) + " | plant " + world.plant.type + " | " +
                   std::to_string(m.steps) + " steps, " + FormatFixed(m.sim_time_s, 1) + " s simulated in " +
                   FormatFixed(m.wall_time_s, 2) + " s\n";
   if (!m.collision_events.empty()) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "controllers/api/controller.h"
@@ -39,6 +40,14 @@ struct LowLevelState {
   double hv_a_lagged_mps2 = 0.0;            // the HV driver's pedal reaction lag
 };
 
+// The AVs' sensor of the human (WorldSpec::sensing): its noise stream and the speeds it
+// measured, newest first (what Observation::hv_v_hist_mps shows).
+struct SensorState {
+  std::mt19937_64 rng;
+  History4 hv_v_hist_mps{};
+  bool started = false;
+};
+
 struct SimState {
   std::int64_t step = 0;
   double t_s = 0.0;
@@ -54,6 +63,7 @@ struct SimState {
   // bumper gap below 0 (sim/collisions.h).
   std::vector<bool> pair_contact;
   DriverState driver;   // the HV driver's memory and random stream
+  SensorState sensor;
   LowLevelState low_level;
 };
 

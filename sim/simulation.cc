@@ -9,6 +9,7 @@
 #include "common/interrupt.h"
 #include "common/limits.h"
 #include "common/run_files.h"
+#include "models/gp_train.h"
 
 namespace mixsim {
 namespace {
@@ -50,6 +51,9 @@ Simulation::Simulation(const WorldSpec& world, Controller* controller, Plant* pl
 
 void Simulation::Reset() {
   plant_->Reset(&state_);
+  // The sensor's own stream, so that sensing changes no other random number of the run.
+  state_.sensor = SensorState{};
+  state_.sensor.rng.seed(world_.seed ^ 0x5e4a50d1c0ffee01ULL);
   driver_->Reset(Perceive(), &state_.driver);
   controller_->Reset();
   const bool collided = !collisions_.Start(world_, state_).empty();
@@ -74,9 +78,22 @@ void Simulation::Observe() {
   obs_.av_p_m = state_.av_p_m;
   obs_.av_v_mps = state_.av_v_mps;
   obs_.av_a_mps2 = state_.av_a_mps2;
-  obs_.hv_p_m = state_.hv_p_m;
-  obs_.hv_v_mps = state_.hv_v_mps;
-  obs_.hv_v_hist_mps = state_.hv_v_hist_mps;
+  // The human as the last AV's sensor measures it: the gap and the speed with white noise.
+  const int last = world_.NumAvs() - 1;
+  const double rear = state_.av_p_m[last] - world_.avs[last].length_m;
+  SensorState& sensor = state_.sensor;
+  double gap = rear - state_.hv_p_m, v = state_.hv_v_mps;
+  if (world_.sensing.gap_std_m > 0.0) gap += world_.sensing.gap_std_m * StandardNormal(&sensor.rng);
+  if (world_.sensing.speed_std_mps > 0.0) v += world_.sensing.speed_std_mps * StandardNormal(&sensor.rng);
+  if (!sensor.started) {
+    sensor.hv_v_hist_mps.fill(v);
+    sensor.started = true;
+  } else {
+    PushHistory(&sensor.hv_v_hist_mps, v);
+  }
+  obs_.hv_p_m = rear - gap;
+  obs_.hv_v_mps = v;
+  obs_.hv_v_hist_mps = sensor.hv_v_hist_mps;
   obs_.last_av_v_hist_mps = state_.last_av_v_hist_mps;
   obs_.v_ref_mps.resize(preview_steps_);
   for (int i = 0; i < preview_steps_; ++i) {

@@ -121,6 +121,24 @@ void ReadPlatoon(const YAML::Node& node, const std::string& path, const Ctx& ctx
   r.Finish();
 }
 
+// sensing: `perfect`, or a map whose missing keys keep the radar defaults.
+void ReadSensing(const YAML::Node& node, ParamReader& parent, const Ctx& ctx, WorldSpec* w) {
+  if (!node.IsMap()) {
+    const std::string text = parent.String("sensing", "");
+    if (text != "perfect") {
+      parent.Fail("sensing", "expected perfect or a map {gap_std_m, speed_std_mps}, got '" + text + "'");
+    }
+    w->sensing = SensingSpec{0.0, 0.0};
+    return;
+  }
+  parent.Use("sensing");
+  const Params p = MapToParams(node, "sensing", ctx.src);
+  ParamReader r(p);
+  w->sensing.gap_std_m = r.Double("gap_std_m", w->sensing.gap_std_m, 0.0, limits::kMaxSensorGapStdM);
+  w->sensing.speed_std_mps = r.Double("speed_std_mps", w->sensing.speed_std_mps, 0.0, limits::kMaxSensorSpeedStdMps);
+  r.Finish();
+}
+
 // hv.limits: `none`, or a map whose missing keys keep the Jeep-derived defaults.
 HvLimits ReadHvLimits(const YAML::Node& parent, ParamReader& hr, const std::string& path,
                       const Ctx& ctx) {
@@ -486,6 +504,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   r.Require("hv", "a map with the human-driven vehicle");
   r.Use("hv");
   ReadHv(root["hv"], "hv", ctx, &w);
+  if (r.Has("sensing")) ReadSensing(root["sensing"], r, ctx, &w);
   r.Require("reference", "a map with the lead reference speed");
   r.Use("reference");
   ReadReference(root["reference"], "reference", ctx, &w);

@@ -43,12 +43,24 @@ ControllerContext WorldSpec::MakeControllerContext() const {
   ctx.delta_m = delta_m;
   ctx.limits = limits;
   for (const VehicleSpec& av : avs) ctx.av_length_m.push_back(av.length_m);
-  ctx.hv.driver = driver;
-  ctx.hv.length_m = hv.length_m;
-  ctx.hv.a_min_mps2 = hv_limits.a_min_mps2;
-  ctx.hv.a_max_mps2 = hv_limits.a_max_mps2;
+  ctx.hv_sensor.gap_std_m = sensing.gap_std_m;
+  ctx.hv_sensor.speed_std_mps = sensing.speed_std_mps;
   ctx.seed = seed;
+  if (OracleRequested()) ctx.oracle_hv = DriverAsIdmHuman(driver, seed);
   return ctx;
+}
+
+std::string ControllerLabel(const WorldSpec& world) {
+  return world.controller.name + (world.OracleRequested() ? " [oracle]" : "");
+}
+
+bool WorldSpec::OracleRequested() const {
+  for (const ParamEntry& e : controller.params.entries) {
+    if (e.key == "hv_prediction" && e.kind == ParamKind::kScalar && e.values.size() == 1 && e.values[0] == "oracle") {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace mixsim

@@ -84,6 +84,17 @@ struct PlantSpec {
   double hv_pedal_lag_s = 0.25;
 };
 
+// What the AVs' sensor of the human behind them delivers (docs/worlds.md, `sensing`): the
+// gap and the speed with white noise of these standard deviations, drawn from the world's
+// seed on a stream of their own. The default is an automotive radar's (Continental ARS 408
+// datasheet: range 0.10 m near, speed about 0.1 km/h); `sensing: perfect` is 0 and 0, as
+// the paper assumed.
+struct SensingSpec {
+  double gap_std_m = 0.10;
+  double speed_std_mps = 0.05;
+  bool Perfect() const { return gap_std_m == 0.0 && speed_std_mps == 0.0; }
+};
+
 struct OutputSpec {
   std::string dir;          // default results/<world name>
   bool write_plan = false;  // plan.csv: the controller's predicted positions each step
@@ -119,6 +130,8 @@ struct WorldSpec {
   DriverSpec driver = DefaultDriverSpec();  // hv.driver: a type of models/driver_factory.h
   HvLimits hv_limits;                       // hv.limits: what the HV's vehicle delivers
 
+  SensingSpec sensing;
+
   ReferenceSpec reference;
   ControllerSpec controller;
   PlantSpec plant;
@@ -130,7 +143,16 @@ struct WorldSpec {
   // `extra_params[name]` merged over them (same key: the extra one wins).
   WorldSpec WithController(const std::string& name) const;
   int NumAvs() const { return static_cast<int>(avs.size()); }
+  // What the controller is told at creation: the platoon, its limits and sensor; the true
+  // human only when its parameters ask for the oracle diagnostic (OracleRequested).
   ControllerContext MakeControllerContext() const;
+  // controller.params.hv_prediction is `oracle`: the host hands the true human (a labelled
+  // diagnostic, docs/worlds.md).
+  bool OracleRequested() const;
 };
+
+// The controller's name as every table shows it: "gp_mpc", or "gp_mpc [oracle]" when it
+// was handed the true human (a diagnostic, not a controller one could build).
+std::string ControllerLabel(const WorldSpec& world);
 
 }  // namespace mixsim

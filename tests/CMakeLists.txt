@@ -4,7 +4,7 @@ foreach(t error params yaml_params csv format sha256 text_file)
   mixsim_add_test(${t}_test SOURCES common/${t}_test.cc LIBS mixsim_common)
 endforeach()
 # controllers/mpc/: one test per source file, sharing tests/controllers/mpc/fixtures.h.
-foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config nominal hv_predictor
+foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config nominal human_predictor
     recursive_feasibility)
   mixsim_add_test(${t}_test SOURCES controllers/mpc/${t}_test.cc LIBS mixsim_mpc)
 endforeach()
@@ -13,6 +13,7 @@ mixsim_add_test(arx_driver_test SOURCES models/arx/arx_driver_test.cc LIBS mixsi
 mixsim_add_test(driver_factory_test SOURCES models/driver_factory_test.cc LIBS mixsim_models)
 mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)
 mixsim_add_test(world_loader_test SOURCES sim/world_loader_test.cc LIBS mixsim_sim)
+mixsim_add_test(world_spec_test SOURCES sim/world_spec_test.cc LIBS mixsim_sim)
 mixsim_add_test(plugin_loader_test SOURCES sim/plugin_loader_test.cc LIBS mixsim_sim)
 # closed_loop: whole shipped worlds run to the end (minutes under the sanitizers, docs/reliability.md).
 mixsim_add_test(simulation_test SOURCES sim/simulation_test.cc LIBS mixsim_sim LABELS closed_loop)

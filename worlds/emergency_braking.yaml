@@ -38,11 +38,15 @@ controller:
     q_ref: 5             # Q1
     q_follow: 5          # Q2
     r_acc: 10            # R
+    # The MPC's own model of the human: the pooled profile fitted on the HITL logs (it is
+    # never told which human drives; controllers/README.md, "Predicting the human").
+    hv_prediction: model
+    hv_model: ../models/human_hitl.yaml
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95}   # the driver's disturbance is the variance (controllers/README.md)
+    gp_mpc: {p_def: 0.95}   # learns the human it follows online (controllers/README.md)
 
 plant: {type: kinematic}
 

@@ -49,7 +49,8 @@ reference:
 # nominal_mpc here; `--set controller.name=gp_mpc` or `mixsim compare` for the others.
 controller:
   name: nominal_mpc
-  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10}
+  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10,
+           hv_prediction: model, hv_model: ../models/human_hitl.yaml}  # the MPC's own model of the human
   extra_params:
     acc: {inherit_params: false}
     gp_mpc: {p_def: 0.95}

@@ -28,12 +28,13 @@ reference:
 
 controller:
   name: nominal_mpc
-  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10}
+  params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10,
+           hv_prediction: model, hv_model: ../models/human_hitl.yaml}  # the MPC's own model of the human
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95}   # the driver's disturbance is the variance (controllers/README.md)
+    gp_mpc: {p_def: 0.95}   # learns the human it follows online (controllers/README.md)
 
 plant: {type: kinematic}
 

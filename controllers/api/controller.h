@@ -21,11 +21,11 @@
 #include <vector>
 
 #include "common/params.h"
-#include "models/driver_factory.h"
+#include "models/idm/idm_driver.h"
 
 namespace mixsim {
 
-inline constexpr std::uint32_t kControllerApiVersion = 3;
+inline constexpr std::uint32_t kControllerApiVersion = 4;
 
 struct VehicleLimits {
   double v_min_mps = 0.0;
@@ -34,25 +34,29 @@ struct VehicleLimits {
   double a_max_mps2 = 4.0;
 };
 
-// The human-driven vehicle behind the platoon, as the world defines it: a controller
-// that predicts the human may build its own copy of the driver (models/driver_factory.h).
-struct HvInfo {
-  DriverSpec driver = DefaultDriverSpec();  // hv.driver of the world
-  double length_m = 4.9;                    // bumper to bumper
-  // What the HV's vehicle delivers (hv.limits); +-infinity for `limits: none`.
-  double a_min_mps2 = -8.8;
-  double a_max_mps2 = 4.9;
+// What the last AV's sensor of the human behind it delivers, as its datasheet states it:
+// white noise of these standard deviations on the measured gap and speed (0: exact). The
+// observation's hv_p_m, hv_v_mps and hv_v_hist_mps are those measurements.
+struct SensorSpec {
+  double gap_std_m = 0.0;
+  double speed_std_mps = 0.0;
 };
 
-// Fixed for the whole run; given once, when the controller is created.
+// Fixed for the whole run; given once, when the controller is created. It holds nothing
+// of the human but what a sensor tells: a controller's model of the human is its own (its
+// parameters name a model file). The one exception is a diagnostic the world asks for by
+// name, hv_prediction: oracle, whose results every table labels.
 struct ControllerContext {
   int num_avs = 2;          // N_a, leader first
   double dt_s = 0.1;        // control period T
   double delta_m = 10.0;    // minimum gap Δ between consecutive vehicles (positions)
   VehicleLimits limits;     // shared by every AV
   std::vector<double> av_length_m;  // N_a, bumper to bumper (empty: 4.9 m each)
-  HvInfo hv;
+  SensorSpec hv_sensor;
   std::uint64_t seed = 0;
+  // Only when controller.params.hv_prediction is `oracle`: the true human's drawn profile,
+  // as an IDM-family model (never its random stream). Null otherwise.
+  std::shared_ptr<const IdmHuman> oracle_hv;
 };
 
 // Everything a controller may see at step k. Histories are newest first:

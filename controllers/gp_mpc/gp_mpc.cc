@@ -5,6 +5,7 @@
 
 #include "common/normal_quantile.h"
 #include "models/arx_gp/model_file.h"
+#include "models/residual_gp/model_file.h"
 
 namespace mixsim {
 
@@ -47,7 +48,7 @@ void GpMpc::InputsAt(const Observation& obs, int j, double* v_hv, double* v_av) 
 }
 
 void GpMpc::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
-  if (!model_) {  // hv_prediction: driver: the MPC predicts with the driver's mean and variance
+  if (!model_) {  // hv_prediction: model or oracle: the MPC's learner gives mean and variance
     mpc_.Step(obs, hv_, cmd, diag);
     return;
   }
@@ -71,24 +72,48 @@ void GpMpc::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
   mpc_.Step(obs, hv_, cmd, diag);
 }
 
+std::shared_ptr<const ResidualGp> UnexplainedAccelerationOnly(const IdmHuman& human) {
+  ResidualGpParams p;
+  p.ou_std_mps2 = human.ou.sigma_mps2;
+  p.ou_theta_s = human.ou.theta_s;
+  // What no OU process explains; small, so that the model's own OU is the variance.
+  p.white_std_mps2 = 0.01;
+  return std::make_shared<const ResidualGp>(p);
+}
+
 std::unique_ptr<Controller> CreateGpMpc(const ControllerContext& ctx, const Params& params) {
   ParamReader r(params);
   const bool own_arx = r.Has("arx_c") || r.Has("arx_b");
-  MpcConfig mpc = ReadMpcConfig(&r);
+  MpcConfig mpc = ReadMpcConfig(&r, ctx);
   GpMpcConfig cfg;
   cfg.p_def = r.Double("p_def", cfg.p_def, 0.5, 0.999999);
   if (cfg.p_def <= 0.5) r.Fail("p_def", "expected a probability in (0.5, 1), got 0.5");
-  if (mpc.hv_prediction == HvPredictionKind::kDriver) {
-    // The world's driver predicts the HV; its disturbance is the variance (hv_predictor.h).
+  if (mpc.hv_prediction != HvPredictionKind::kArx) {
+    // The MPC's model of the human predicts it, and what the MPC learns of this human
+    // online gives the variance (human_predictor.h, models/residual_gp/).
     for (const char* key : {"model", "gp"}) {
       if (r.Has(key)) {
-        r.Fail(key, "only with hv_prediction: arx (the paper's ARX+GP); with hv_prediction: driver the "
-                    "world's hv.driver predicts the HV");
+        r.Fail(key, std::string("only with hv_prediction: arx (the paper's ARX+GP); with hv_prediction: ") +
+                        ToString(mpc.hv_prediction) + " the MPC predicts with hv_model and learns residual_model");
       }
     }
+    if (r.Has("residual_model")) {
+      if (mpc.hv_prediction == HvPredictionKind::kOracle) {
+        r.Fail("residual_model", "not with hv_prediction: oracle (the oracle knows the human: nothing to learn)");
+      }
+      const std::string path = r.Path("residual_model", "");
+      mpc.residual = std::make_shared<const ResidualGp>(ReadResidualGpModel(path).params);
+    } else {
+      mpc.residual = UnexplainedAccelerationOnly(*mpc.hv_model);
+    }
     r.Finish();
-    return std::make_unique<GpMpc>(ctx, mpc, cfg, nullptr);
+    try {
+      return std::make_unique<GpMpc>(ctx, mpc, cfg, nullptr);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(params.mark, "controller", e.what());
+    }
   }
+  if (r.Has("residual_model")) r.Fail("residual_model", "only with hv_prediction: model");
   r.Require("model", "the path of a model file written by mixsim train, e.g. ../models/hv_hitl.yaml");
   cfg.model_path = r.Path("model", "");
   cfg.gp = *ParseGpKind(r.Choice("gp", "fitc", {"fitc", "exact"}));

@@ -22,7 +22,7 @@ struct GpMpcConfig {
 
 class GpMpc final : public Controller {
  public:
-  // `model` null: hv_prediction: driver (no GP; the driver's disturbance is the variance).
+  // `model` null: hv_prediction: model or oracle (the MPC's learner gives the variance).
   GpMpc(const ControllerContext& ctx, const MpcConfig& mpc, const GpMpcConfig& cfg,
         std::shared_ptr<const HvModel> model);
   int PreviewSteps() const override { return mpc_.horizon_steps(); }
@@ -47,5 +47,9 @@ class GpMpc final : public Controller {
 };
 
 std::unique_ptr<Controller> CreateGpMpc(const ControllerContext& ctx, const Params& params);
+
+// Without a residual_model file: the residual is the model's own OU disturbance (the
+// unexplained acceleration eta, learned online from what the MPC measures; no f).
+std::shared_ptr<const ResidualGp> UnexplainedAccelerationOnly(const IdmHuman& human);
 
 }  // namespace mixsim

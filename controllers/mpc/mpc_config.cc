@@ -1,8 +1,10 @@
 #include "controllers/mpc/mpc_config.h"
 
+#include <stdexcept>
 #include <vector>
 
 #include "common/limits.h"
+#include "models/human_prior.h"
 
 namespace mixsim {
 namespace {
@@ -22,9 +24,15 @@ const char* ToString(QpFormulation f) {
   }
 }
 
-const char* ToString(HvPredictionKind p) { return p == HvPredictionKind::kArx ? "arx" : "driver"; }
+const char* ToString(HvPredictionKind p) {
+  switch (p) {
+    case HvPredictionKind::kModel: return "model";
+    case HvPredictionKind::kOracle: return "oracle";
+    default: return "arx";
+  }
+}
 
-MpcConfig ReadMpcConfig(ParamReader* r) {
+MpcConfig ReadMpcConfig(ParamReader* r, const ControllerContext& ctx) {
   MpcConfig c;
   c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1, limits::kMaxHorizonSteps));
   c.q_ref = r->Double("q_ref", c.q_ref, 0.0);
@@ -37,8 +45,38 @@ MpcConfig ReadMpcConfig(ParamReader* r) {
   c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1, limits::kMaxHorizonSteps));
   c.slack_tolerance_m = r->Double("slack_tolerance_m", c.slack_tolerance_m, 0.0);
   c.terminal_safe_stop = r->Bool("terminal_safe_stop", c.terminal_safe_stop);
-  c.hv_prediction = r->Choice("hv_prediction", "driver", {"driver", "arx"}) == "arx" ? HvPredictionKind::kArx
-                                                                                   : HvPredictionKind::kDriver;
+  if (r->Has("hv_prediction") && r->String("hv_prediction", "") == "driver") {
+    r->Fail("hv_prediction",
+            "'driver' predicted the human with the world's own driver, which no controller sees any more; write "
+            "hv_prediction: model with hv_model: <a model file, e.g. ../models/human_hitl.yaml> (the controller's "
+            "own prior), or oracle (the true human, a diagnostic)");
+  }
+  const std::string kind = r->Choice("hv_prediction", "arx", {"arx", "model", "oracle"});
+  for (HvPredictionKind k : {HvPredictionKind::kArx, HvPredictionKind::kModel, HvPredictionKind::kOracle}) {
+    if (kind == ToString(k)) c.hv_prediction = k;
+  }
+  if (c.hv_prediction == HvPredictionKind::kModel) {
+    r->Require("hv_model", "the controller's model of the human with hv_prediction: model, a model file of mixsim "
+                           "train --type idm or gap_learned, e.g. ../models/human_hitl.yaml");
+    c.hv_model_path = r->Path("hv_model", "");
+    const std::string profile = r->String("hv_model_profile", "pooled");
+    try {
+      c.hv_model = ReadHumanPrior(c.hv_model_path, profile);
+    } catch (const std::out_of_range& e) {
+      r->Fail("hv_model_profile", e.what());
+    }
+  } else {
+    for (const char* key : {"hv_model", "hv_model_profile"}) {
+      if (r->Has(key)) r->Fail(key, "only with hv_prediction: model");
+    }
+  }
+  if (c.hv_prediction == HvPredictionKind::kOracle) {
+    if (!ctx.oracle_hv) {
+      r->Fail("hv_prediction", "the host handed no oracle: mixsim hands the true human to a controller only for "
+                               "idm and gap_learned humans (hv.driver.type)");
+    }
+    c.hv_model = ctx.oracle_hv;
+  }
   c.tol = r->PositiveDouble("tol", c.tol);
   c.max_iter = static_cast<int>(r->Int("max_iter", c.max_iter, 1, 100000));
   c.warm_start = r->Bool("warm_start", c.warm_start);

@@ -4,10 +4,14 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 
 #include "common/params.h"
+#include "controllers/api/controller.h"
 #include "models/arx.h"
+#include "models/idm/idm_driver.h"
+#include "models/residual_gp/residual_gp.h"
 
 namespace mixsim {
 
@@ -20,7 +24,10 @@ enum class QpFormulation {
 // How the MPC predicts the HV (17c)-(17e).
 enum class HvPredictionKind {
   kArx,     // the paper's: eq. (2) on the planned last-AV speeds (+ gp_mpc's GP terms)
-  kDriver,  // the world's driver model, linearised along the previous plan (hv_predictor.h)
+  kModel,   // the controller's own model of the human (hv_model), rolled and linearised
+            // along the previous plan (human_predictor.h)
+  kOracle,  // the same with the true human's drawn profile, handed by the host: a
+            // diagnostic (the value of knowing who drives), labelled in every table
 };
 
 // Measured with mpc_bench (emergency braking, N_a = 2..10): condensed is ~30 %
@@ -53,7 +60,15 @@ struct MpcConfig {
   // next step, so a solve that succeeded is never followed by an infeasible one
   // (controllers/README.md, "Recursive feasibility"). The paper has none.
   bool terminal_safe_stop = true;
-  HvPredictionKind hv_prediction = HvPredictionKind::kDriver;
+  HvPredictionKind hv_prediction = HvPredictionKind::kArx;
+  // hv_prediction: model: the controller's prior, one profile of an idm or gap_learned
+  // model file (models/human_prior.h), read from hv_model / hv_model_profile.
+  std::shared_ptr<const IdmHuman> hv_model;
+  std::string hv_model_path;
+  // gp_mpc: the residual acceleration the MPC learns online about the human it follows
+  // (models/residual_gp/; with no inducing inputs, the unexplained acceleration eta
+  // alone). Null: nothing is learned and the prediction has no variance (nominal_mpc).
+  std::shared_ptr<const ResidualGp> residual;
   double tol = 1e-6;       // Ipopt tol
   int max_iter = 100;      // Ipopt max_iter
   bool warm_start = true;  // start from the previous solution (held or shifted)
@@ -74,8 +89,9 @@ struct MpcConfig {
   }
 };
 
-// Reads the MpcConfig keys; the caller reads its own keys, then calls Finish().
-MpcConfig ReadMpcConfig(ParamReader* reader);
+// Reads the MpcConfig keys (and loads hv_model); the caller reads its own keys, then calls
+// Finish(). `ctx` says whether the host handed an oracle (hv_prediction: oracle needs one).
+MpcConfig ReadMpcConfig(ParamReader* reader, const ControllerContext& ctx);
 
 const char* ToString(QpFormulation f);
 const char* ToString(HvPredictionKind p);

@@ -26,7 +26,7 @@ class NominalMpc final : public Controller {
 
 std::unique_ptr<Controller> CreateNominalMpc(const ControllerContext& ctx, const Params& params) {
   ParamReader r(params);
-  const MpcConfig cfg = ReadMpcConfig(&r);
+  const MpcConfig cfg = ReadMpcConfig(&r, ctx);
   r.Finish();
   try {
     return std::make_unique<NominalMpc>(ctx, cfg);

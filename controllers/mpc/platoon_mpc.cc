@@ -54,8 +54,10 @@ PlatoonMpc::PlatoonMpc(const ControllerContext& ctx, const MpcConfig& cfg)
     solved = &condensed_->structure();
   }
   solver_ = std::make_unique<IpoptQpSolver>(*solved, SolverOptions(cfg));
-  if (cfg.hv_prediction == HvPredictionKind::kDriver) {
-    predictor_ = std::make_unique<HvPredictor>(ctx, cfg.horizon_steps);
+  if (cfg.hv_prediction != HvPredictionKind::kArx) {
+    if (!cfg.hv_model) throw std::invalid_argument("platoon mpc: hv_prediction model or oracle needs a human model");
+    predictor_ = std::make_unique<HumanPredictor>(ctx, cfg.horizon_steps, cfg.hv_model);
+    if (cfg.residual) learner_ = std::make_unique<OnlineResidual>(cfg.residual, ctx.dt_s);
   }
   x_full_.assign(qp_.structure().num_vars, 0.0);
 }
@@ -74,6 +76,8 @@ void PlatoonMpc::Reset() {
   has_plan_ = false;
   plan_age_ = 0;
   if (predictor_) predictor_->Reset();
+  if (learner_) learner_->Reset();
+  observed_before_ = false;
   driver_hv_ = HvCorrection{};
 }
 
@@ -108,10 +112,22 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
   try {
     std::string why;
     const bool usable = ObservationUsable(obs, &why);
-    // Every step the copy of the driver sees what the human sees, so it keeps up.
+    // Every step the model's copy sees what the human sees, so it keeps up, and the
+    // learner takes the new measurement.
+    double p_hv = obs.hv_p_m, v_hv = obs.hv_v_mps;
     if (predictor_ && obs.av_p_m.size() == static_cast<size_t>(ctx_.num_avs) &&
         obs.av_v_mps.size() == obs.av_p_m.size()) {
-      predictor_->Observe(obs);
+      if (learner_) {
+        if (observed_before_) learner_->Advance(a_model_prev_, x_prev_);
+        // A perfect sensor still leaves rounding: a floor keeps the filter's gains finite.
+        learner_->Measure(obs.hv_p_m, obs.hv_v_mps, std::max(ctx_.hv_sensor.gap_std_m, 1e-3),
+                          std::max(ctx_.hv_sensor.speed_std_mps, 1e-3));
+        p_hv = learner_->mean()[OnlineResidual::kP];
+        v_hv = learner_->mean()[OnlineResidual::kV];
+      }
+      v_hv = std::max(0.0, v_hv);
+      a_model_prev_ = predictor_->Observe(obs, v_hv, &x_prev_);
+      observed_before_ = true;
     }
     if (!usable) {
       // Without one position and speed per AV no law can act: zeros, and say why.
@@ -126,7 +142,7 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
     const HvCorrection* used = &hv;
     if (predictor_) {
       driver_hv_.quantile = hv.quantile;
-      predictor_->Predict(obs, NominalLastAvAccel(), &driver_hv_.driver);
+      predictor_->Predict(obs, p_hv, v_hv, NominalLastAvAccel(), learner_.get(), &driver_hv_.driver);
       used = &driver_hv_;
     }
     RequireFinite(*used, cfg_.horizon_steps);

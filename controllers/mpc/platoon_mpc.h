@@ -9,7 +9,7 @@
 
 #include "controllers/api/controller.h"
 #include "controllers/mpc/condensed_qp.h"
-#include "controllers/mpc/hv_predictor.h"
+#include "controllers/mpc/human_predictor.h"
 #include "controllers/mpc/ipopt_qp_solver.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/platoon_qp.h"
@@ -43,13 +43,15 @@ class PlatoonMpc {
   void Reset();
 
   // Never throws: solver trouble is reported in diag and handled by the fallback.
-  // With hv_prediction: driver, `hv` gives only the quantile (0: nominal); the MPC's own
-  // HvPredictor fills the prediction.
+  // With hv_prediction: model or oracle, `hv` gives only the quantile (0: nominal); the
+  // MPC's own HumanPredictor (and learner, with cfg.residual) fills the prediction.
   void Step(const Observation& obs, const HvCorrection& hv, Command* cmd, Diagnostics* diag);
 
   // The last accepted plan and how many steps ago it was made (0: this step);
   // null before the first accepted solve. gp_mpc evaluates its GP along it.
   const MpcPlan* last_plan() const { return has_plan_ ? &plan_ : nullptr; }
+  // The online learner of the human (null without cfg.residual), for diagnostics and tests.
+  const OnlineResidual* learner() const { return learner_.get(); }
   int plan_age_steps() const { return plan_age_; }
 
  private:
@@ -75,8 +77,12 @@ class PlatoonMpc {
   PlatoonQp qp_;
   std::unique_ptr<CondensedQp> condensed_;  // null for the full formulation
   std::unique_ptr<IpoptQpSolver> solver_;
-  std::unique_ptr<HvPredictor> predictor_;  // hv_prediction: driver
-  HvCorrection driver_hv_;                  // its prediction for this step
+  std::unique_ptr<HumanPredictor> predictor_;  // hv_prediction: model or oracle
+  std::unique_ptr<OnlineResidual> learner_;    // with cfg.residual: what is learned of this human
+  double a_model_prev_ = 0.0;                  // the model's acceleration of the last step
+  ResidualInput x_prev_{};                     // at the input it perceived
+  bool observed_before_ = false;
+  HvCorrection driver_hv_;                     // the prediction for this step
 
   QpData full_data_, condensed_data_;
   QpIterate iterate_;  // primal-dual point of the last accepted solve

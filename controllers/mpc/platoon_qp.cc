@@ -43,7 +43,7 @@ PlatoonQp::PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg)
   na_ = ctx.num_avs;
   gap_from_ = cfg.gap_from_step;
   num_free_ = na_ * n_ + num_gap_steps();
-  driver_ = cfg.hv_prediction == HvPredictionKind::kDriver;
+  driver_ = cfg.hv_prediction != HvPredictionKind::kArx;
   terminal_ = cfg.terminal_safe_stop && na_ > 1;
   Build();
 }

@@ -9,8 +9,8 @@
 // inequalities, then the terminal safe-stopping rows. The free variables coming first
 // is what condensed_qp.h relies on.
 //
-// With hv_prediction: driver the HV has no state variables: its position is the
-// driver model's linearisation (hv_predictor.h), affine in the last AV's
+// With hv_prediction: model (or oracle) the HV has no state variables: its position is the
+// model's linearisation (human_predictor.h), affine in the last AV's
 // accelerations, so the AV-HV gap row of step i reads
 //   p_{N_a,i} - sum_j dp_du[i][j] acc_{N_a,j} + s_i >= Delta + tightening + p_bar_i - sum_j dp_du[i][j] u_bar_j
 // and its coefficients on acc_{N_a,j} are varying entries (qp.h), set each step.
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "controllers/api/controller.h"
-#include "controllers/mpc/hv_predictor.h"
+#include "controllers/mpc/human_predictor.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/qp.h"
 
@@ -31,7 +31,7 @@ struct HvCorrection {
   std::vector<double> mean_offset_mps;  // mu^d_i of (17d), i = 0..N-1
   std::vector<double> variance_m2ps2;   // Sigma^d_i of (17e), i = 0..N-1
   double quantile = 0.0;                // Phi^-1(p_def) of (17g)
-  // hv_prediction: driver: the driver model's prediction along the previous plan (its
+  // hv_prediction: model or oracle: the model's prediction along the previous plan (its
   // p_var_m2 tightens (17g) when quantile > 0; the two vectors above are unused).
   HvPrediction driver;
 };
@@ -92,7 +92,7 @@ class PlatoonQp {
   MpcConfig cfg_;
   ArxCoefficients arx_;
   int n_ = 0, na_ = 0, gap_from_ = 0, num_free_ = 0;
-  bool driver_ = false;    // hv_prediction: driver
+  bool driver_ = false;    // hv_prediction: model or oracle (the HV is the model's linearisation)
   bool terminal_ = false;  // terminal safe-stopping rows present
   QpStructure s_;
 };

@@ -15,28 +15,18 @@ std::shared_ptr<const DriverConfig> Read(ParamReader* r) {
   return config;
 }
 
-std::unique_ptr<const DriverModel> MakeInMode(const DriverConfig& config, std::uint64_t seed,
-                                              const GpDriverMode* mode) {
+std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_t seed) {
   const auto& c = static_cast<const ArxGpDriverConfig&>(config);
   GpDriverOptions o;
   o.gp = c.gp;
-  o.mode = mode ? *mode : c.mode;
+  o.mode = c.mode;
   o.seed = seed;
   return std::make_unique<const ArxGpDriver>(c.model, o);
 }
 
-std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_t seed) {
-  return MakeInMode(config, seed, nullptr);
-}
-
-// For a controller's prediction (models/driver_factory.h): the GP's mean, never a sample.
-std::unique_ptr<const DriverModel> MakeMean(const DriverConfig& config, std::uint64_t seed) {
-  constexpr GpDriverMode kMean = GpDriverMode::kMean;
-  return MakeInMode(config, seed, &kMean);
-}
 
 }  // namespace
 
-DriverType ArxGpDriverType() { return {"arx_gp", &Read, &Make, &MakeMean}; }
+DriverType ArxGpDriverType() { return {"arx_gp", &Read, &Make}; }
 
 }  // namespace mixsim

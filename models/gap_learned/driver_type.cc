@@ -19,25 +19,15 @@ std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_
   return std::make_unique<const GapLearnedDriver>(IdmOptionsFor(c.nominal, seed), c.model->correction);
 }
 
-// For a controller's prediction (models/driver_factory.h): the OU part off and a sampled
-// profile's config already holding the pooled parameters, as for idm; the correction's
-// mean stays, it is part of the mean behaviour.
-std::unique_ptr<const DriverModel> MakeMean(const DriverConfig& config, std::uint64_t seed) {
+// The drawn profile with the model's correction, sharing the loaded model.
+std::shared_ptr<const IdmHuman> AsIdmHuman(const DriverConfig& config, std::uint64_t seed) {
   const auto& c = static_cast<const GapLearnedDriverConfig&>(config);
-  IdmDriverOptions o = c.nominal.options;
-  o.sample = false;
-  o.seed = seed;
-  return std::make_unique<const GapLearnedDriver>(o, c.model->correction);
-}
-
-// The model's uncertainty about a human: the OU disturbance calibrated on the logs.
-AccelDisturbance Disturbance(const DriverConfig& config) {
-  const auto& c = static_cast<const GapLearnedDriverConfig&>(config);
-  return AccelDisturbance{c.nominal.options.ou.theta_s, c.nominal.options.ou.sigma_mps2};
+  return IdmHumanOf(IdmOptionsFor(c.nominal, seed),
+                    std::shared_ptr<const AccelerationCorrection>(c.model, &c.model->correction));
 }
 
 }  // namespace
 
-DriverType GapLearnedDriverType() { return {"gap_learned", &Read, &Make, &MakeMean, &Disturbance}; }
+DriverType GapLearnedDriverType() { return {"gap_learned", &Read, &Make, &AsIdmHuman}; }
 
 }  // namespace mixsim

@@ -33,19 +33,8 @@ std::unique_ptr<const DriverModel> Make(const DriverConfig& config, std::uint64_
   return std::make_unique<const IdmDriver>(IdmOptionsFor(static_cast<const IdmDriverConfig&>(config), seed));
 }
 
-std::unique_ptr<const DriverModel> MakeMean(const DriverConfig& config, std::uint64_t seed) {
-  const auto& c = static_cast<const IdmDriverConfig&>(config);
-  IdmDriverOptions o = c.options;  // a sampled profile's config holds the pooled parameters
-  o.sample = false;
-  o.seed = seed;
-  return std::make_unique<const IdmDriver>(o);
-}
-
-// The model's uncertainty about a human, whichever mode the world drives it in: the OU
-// disturbance calibrated on the logs (a mean-mode HV is still only a model of one).
-AccelDisturbance Disturbance(const DriverConfig& config) {
-  const auto& c = static_cast<const IdmDriverConfig&>(config);
-  return AccelDisturbance{c.options.ou.theta_s, c.options.ou.sigma_mps2};
+std::shared_ptr<const IdmHuman> AsIdmHuman(const DriverConfig& config, std::uint64_t seed) {
+  return IdmHumanOf(IdmOptionsFor(static_cast<const IdmDriverConfig&>(config), seed), nullptr);
 }
 
 }  // namespace
@@ -78,6 +67,16 @@ IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
   return o;
 }
 
-DriverType IdmDriverType() { return {"idm", &Read, &Make, &MakeMean, &Disturbance}; }
+std::shared_ptr<const IdmHuman> IdmHumanOf(const IdmDriverOptions& o,
+                                           std::shared_ptr<const AccelerationCorrection> correction) {
+  auto h = std::make_shared<IdmHuman>();
+  h->params = o.params;
+  h->limits = o.limits;
+  h->ou = o.ou;
+  h->correction = std::move(correction);
+  return h;
+}
+
+DriverType IdmDriverType() { return {"idm", &Read, &Make, &AsIdmHuman}; }
 
 }  // namespace mixsim

@@ -32,6 +32,10 @@ void ReadIdmModelKeys(ParamReader* r, std::shared_ptr<const HumanModel> model, I
 // profile is `sample`, and seed as the OU stream's seed.
 IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& config, std::uint64_t seed);
 
+// A driver's options as a predictor's IdmHuman (the drawn profile, limits, OU).
+std::shared_ptr<const IdmHuman> IdmHumanOf(const IdmDriverOptions& options,
+                                           std::shared_ptr<const AccelerationCorrection> correction);
+
 DriverType IdmDriverType();
 
 }  // namespace mixsim

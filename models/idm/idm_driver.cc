@@ -51,6 +51,37 @@ double IdmAcceleration(const IdmParams& p, double gap_m, double v_mps, double le
   return p.a_max_mps2 * (1.0 - r2 * r2 - q * q);
 }
 
+AccelJet IdmAccelerationJet(const IdmParams& p, double gap_m, double v_mps, double lead_v_mps) {
+  AccelJet j;
+  const bool gap_floor = !(gap_m > kMinGapM);
+  const double s = gap_floor ? kMinGapM : gap_m;
+  const double root_ab2 = 2.0 * std::sqrt(p.a_max_mps2 * p.b_comf_mps2);
+  const double z = v_mps * p.time_gap_s + v_mps * (v_mps - lead_v_mps) / root_ab2;
+  const bool dynamic = z > 0.0;
+  const double s_star = p.s0_m + (dynamic ? z : 0.0);
+  const double ds_star_dv = dynamic ? p.time_gap_s + (2.0 * v_mps - lead_v_mps) / root_ab2 : 0.0;
+  const double ds_star_dl = dynamic ? -v_mps / root_ab2 : 0.0;
+  const double r = std::max(v_mps, 0.0) / p.v0_mps;
+  const double dr_dv = v_mps > 0.0 ? 1.0 / p.v0_mps : 0.0;
+  const double r2 = r * r;
+  const double q = s_star / s;
+  j.a_mps2 = p.a_max_mps2 * (1.0 - r2 * r2 - q * q);
+  j.d_gap = gap_floor ? 0.0 : 2.0 * p.a_max_mps2 * q * q / s;
+  j.d_v = -p.a_max_mps2 * (4.0 * r2 * r * dr_dv + 2.0 * q * ds_star_dv / s);
+  j.d_lead_v = -2.0 * p.a_max_mps2 * q * ds_star_dl / s;
+  return j;
+}
+
+AccelJet AccelerationCorrection::MeanJet(double gap_m, double v_mps, double lead_v_mps) const {
+  constexpr double kH = 1e-4;  // m and m/s: far above rounding, far below the features' widths
+  AccelJet j;
+  j.a_mps2 = MeanMps2(gap_m, v_mps, lead_v_mps);
+  j.d_gap = (MeanMps2(gap_m + kH, v_mps, lead_v_mps) - MeanMps2(gap_m - kH, v_mps, lead_v_mps)) / (2 * kH);
+  j.d_v = (MeanMps2(gap_m, v_mps + kH, lead_v_mps) - MeanMps2(gap_m, v_mps - kH, lead_v_mps)) / (2 * kH);
+  j.d_lead_v = (MeanMps2(gap_m, v_mps, lead_v_mps + kH) - MeanMps2(gap_m, v_mps, lead_v_mps - kH)) / (2 * kH);
+  return j;
+}
+
 IdmDriver::IdmDriver(const IdmDriverOptions& options) : options_(options) {
   const IdmParams& p = options_.params;
   if (!(p.v0_mps > 0 && p.time_gap_s >= 0 && p.s0_m >= 0 && p.a_max_mps2 > 0 && p.b_comf_mps2 > 0 &&

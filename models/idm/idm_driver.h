@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "models/driver_model.h"
 
@@ -52,6 +53,17 @@ struct OuParams {
 // The IDM acceleration (delta = 4) for gap s, own speed v and leader speed v_l.
 double IdmAcceleration(const IdmParams& p, double gap_m, double v_mps, double lead_v_mps);
 
+// An acceleration and its partial derivatives in the perceived gap, the own speed and the
+// perceived leader speed (a predictor's tangent-linear model).
+struct AccelJet {
+  double a_mps2 = 0.0;
+  double d_gap = 0.0;     // 1/s^2
+  double d_v = 0.0;       // 1/s
+  double d_lead_v = 0.0;  // 1/s
+};
+// IdmAcceleration with its exact partials (one-sided where a max() switches).
+AccelJet IdmAccelerationJet(const IdmParams& p, double gap_m, double v_mps, double lead_v_mps);
+
 // An additive correction of the IDM command (driver type gap_learned, models/gap_learned/):
 // a_cmd = IdmAcceleration + MeanMps2(what the driver perceives: the delayed gap and leader
 // speed, and its own speed). Called once per Step, before the departure rule.
@@ -59,6 +71,18 @@ class AccelerationCorrection {
  public:
   virtual ~AccelerationCorrection() = default;
   virtual double MeanMps2(double gap_m, double v_mps, double lead_v_mps) const = 0;
+  // MeanMps2 with its partials; by central differences unless a correction knows better.
+  virtual AccelJet MeanJet(double gap_m, double v_mps, double lead_v_mps) const;
+};
+
+// An IDM-family human as a predictor models it (controllers/mpc/human_predictor.h): one
+// parameter set, the vehicle limits, the OU disturbance and, for driver type gap_learned,
+// the correction added to the command. Read-only, shared.
+struct IdmHuman {
+  IdmParams params;
+  DriverAccelLimits limits;
+  OuParams ou;
+  std::shared_ptr<const AccelerationCorrection> correction;  // null: none
 };
 
 struct IdmDriverOptions {

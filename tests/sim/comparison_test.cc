@@ -109,7 +109,7 @@ TEST(ShippedComparison, EmergencyBraking) {
 TEST(ShippedComparison, Wltp) {
   const auto r = Compare("wltp");
   ExpectNear(r[0].metrics, {2183.96, 1992.91, 1949.87, 10.00}, "nominal_mpc");
-  ExpectNear(r[1].metrics, {2187.47, 1998.19, 1955.15, 10.34}, "gp_mpc");
+  ExpectNear(r[1].metrics, {2187.47, 1998.19, 1955.15, 10.15}, "gp_mpc");
   ExpectSafe(r[0].metrics, r[1].metrics, 10.0);
   EXPECT_NEAR(r[0].metrics.distance_m[0], 2163.82, 0.03 * 2163.82);  // paper Table III, within 3 %
 }
@@ -121,7 +121,7 @@ TEST(PhysicsComparison, TestTrack) {
   const auto r = Compare("test_track");
   const RunMetrics& nom = r[0].metrics;
   const RunMetrics& gp = r[1].metrics;
-  ExpectNear(nom, {652.15, 613.42, 615.10, 10.00}, "nominal_mpc");
+  ExpectNear(nom, {658.68, 623.93, 625.67, 9.89}, "nominal_mpc");
   ExpectNear(gp, {656.64, 624.99, 626.51, 10.05}, "gp_mpc");
   EXPECT_GE(gp.min_gap_av_hv_m, nom.min_gap_av_hv_m);
   EXPECT_EQ(nom.collisions + gp.collisions, 0);

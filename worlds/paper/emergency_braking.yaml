@@ -25,6 +25,9 @@ hv:
   # the Jeep's limits (docs/worlds.md, hv.limits; docs/physics.md).
   limits: none
 
+# The paper's AVs measure the human exactly (Sec. V-A): no sensor noise.
+sensing: perfect
+
 reference:
   type: steps
   initial_mps: 35

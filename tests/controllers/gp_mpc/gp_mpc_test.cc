@@ -103,16 +103,17 @@ TEST_F(GpMpcTest, RejectsBadParameters) {
     EXPECT_STREQ(e.what(), "controller.params.model: missing key; expected the path of a model file "
                            "written by mixsim train, e.g. ../models/hv_hitl.yaml");
   }
-  // With the default prediction the world's driver predicts the HV: a GP file is refused.
+  // With the MPC's own model of the human, the paper's GP file is refused.
   Params r;
   r.key_path = "controller.params";
-  r.entries = {Entry("model", std::string(MIXSIM_SOURCE_DIR) + "/models/hv_hitl.yaml")};
+  r.entries = {Entry("hv_prediction", "model"), Entry("hv_model", std::string(MIXSIM_SOURCE_DIR) + "/models/human_hitl.yaml"),
+               Entry("model", std::string(MIXSIM_SOURCE_DIR) + "/models/hv_hitl.yaml")};
   try {
     CreateGpMpc(ctx_, r);
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_STREQ(e.what(), "controller.params.model: only with hv_prediction: arx (the paper's ARX+GP); with "
-                           "hv_prediction: driver the world's hv.driver predicts the HV");
+                           "hv_prediction: model the MPC predicts with hv_model and learns residual_model");
   }
 }
 

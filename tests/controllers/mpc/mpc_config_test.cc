@@ -11,7 +11,7 @@ TEST(NominalMpcParams, Defaults) {
   EXPECT_EQ(c->PreviewSteps(), 6);
   const Params none;
   ParamReader r(none);  // keeps a reference: no temporary
-  const MpcConfig cfg = ReadMpcConfig(&r);
+  const MpcConfig cfg = ReadMpcConfig(&r, Context(2));
   EXPECT_EQ(cfg.q_ref, 5.0);
   EXPECT_EQ(cfg.q_follow, 5.0);
   EXPECT_EQ(cfg.r_acc, 10.0);
@@ -39,7 +39,7 @@ TEST(NominalMpcParams, ReadsEveryKey) {
                                {"fallback_time_gap_s", {"0.3"}},
                                {"fallback_brake_mps2", {"1.5"}}});
   ParamReader r(p);
-  const MpcConfig c = ReadMpcConfig(&r);
+  const MpcConfig c = ReadMpcConfig(&r, Context(2));
   EXPECT_NO_THROW(r.Finish());
   EXPECT_EQ(c.horizon_steps, 25);
   EXPECT_EQ(c.q_ref, 1.5);
@@ -68,7 +68,7 @@ TEST(NominalMpcParams, ExactErrorMessages) {
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
             "w.yaml:8:3: controller.params.horizon: unknown key; expected one of horizon_steps, q_ref, "
             "q_follow, r_acc, q_dv, q_da, slack_weight, gap_from_step, slack_tolerance_m, terminal_safe_stop, "
-            "hv_prediction, tol, max_iter, warm_start, formulation, "
+            "hv_prediction, hv_model, hv_model_profile, tol, max_iter, warm_start, formulation, "
             "arx_c, arx_b, fallback_time_gap_s, fallback_brake_mps2, got 'horizon'");
   EXPECT_EQ(CreateError(MakeParams({{"r_acc", {"0"}}})),
             "w.yaml:8:5: controller.params.r_acc: expected a number > 0, got 0");
@@ -88,6 +88,28 @@ TEST(NominalMpcParams, ExactErrorMessages) {
             "w.yaml:8:5: controller.params.formulation: expected auto, full or condensed, got 'dense'");
   EXPECT_EQ(CreateError(MakeParams({{"warm_start", {"yes"}}})),
             "w.yaml:8:5: controller.params.warm_start: expected true or false, got 'yes'");
+}
+
+// The MPC's model of the human is its own: a model file its parameters name, or, as a
+// labelled diagnostic, the true human the host hands it. The world's driver is no option.
+TEST(NominalMpcParams, HvPredictionMessages) {
+  const std::string model = std::string(MIXSIM_SOURCE_DIR) + "/models/human_hitl.yaml";
+  EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"driver"}}})),
+            "w.yaml:8:5: controller.params.hv_prediction: 'driver' predicted the human with the world's own driver, "
+            "which no controller sees any more; write hv_prediction: model with hv_model: <a model file, e.g. "
+            "../models/human_hitl.yaml> (the controller's own prior), or oracle (the true human, a diagnostic)");
+  EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"model"}}})),
+            "w.yaml:7:3: controller.params.hv_model: missing key; expected the controller's model of the human with "
+            "hv_prediction: model, a model file of mixsim train --type idm or gap_learned, e.g. "
+            "../models/human_hitl.yaml");
+  EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"model"}}, {"hv_model", {model}}, {"hv_model_profile", {"XY"}}})),
+            "w.yaml:10:5: controller.params.hv_model_profile: expected one of pooled, RZ, YN, ZH, got 'XY'");
+  EXPECT_EQ(CreateError(MakeParams({{"hv_model", {model}}})),
+            "w.yaml:8:5: controller.params.hv_model: only with hv_prediction: model");
+  EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"oracle"}}})),
+            "w.yaml:8:5: controller.params.hv_prediction: the host handed no oracle: mixsim hands the true human to a "
+            "controller only for idm and gap_learned humans (hv.driver.type)");
+  EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"model"}}, {"hv_model", {model}}})), "no error");
 }
 
 TEST(NominalMpcParams, ContextWithoutAvsIsAConfigError) {

@@ -1,0 +1,52 @@
+// `mixsim train --type residual_gp`: the hyperparameters of the residual acceleration
+// (residual_gp.h) learned on the HITL logs against one profile of a human model (the
+// controller's prior). On every logged step the model is driven by what the human saw
+// (the logged own speed, the logged last AV and gap: teacher forcing) and
+//   y_k = (v_{k+1} - v_k) / dt_k - a_model,k
+// is the residual at the input x_k the model perceived (its reaction delay included).
+// Steps at a standstill are left out (a stopped car's residual is censored: it cannot
+// reverse), and every `subsample`-th step is kept. Each run is one human on one day: its
+// residual is a draw of f plus eta plus white noise,
+//   y_run ~ N(0, K_SE(X, X) + sigma_eta^2 exp(-|t - t'| / theta) + sigma_eps^2 I),
+// independent between runs, so the fitted sigma_f holds how much humans differ from the
+// prior and from each other, and sigma_eta, theta what one human does unexplained. The
+// summed negative log marginal likelihood (exact GP per run) is minimised by NLopt
+// LN_BOBYQA over the log hyperparameters within physical bounds, from three starts.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/hitl_data.h"
+#include "models/idm/idm_driver.h"
+#include "models/residual_gp/model_file.h"
+
+namespace mixsim {
+
+struct ResidualGpTrainOptions {
+  int subsample = 5;
+  double car_length_m = 5.0;  // logged gap - this = the bumper-to-bumper gap (closed_loop.h)
+  double lead_a_min_mps2 = -8.0, lead_a_max_mps2 = 4.0;
+  std::vector<double> grid_gap_m = {5.0, 15.0, 30.0, 60.0};
+  std::vector<double> grid_v_mps = {0.0, 10.0, 20.0, 30.0};
+  std::vector<double> grid_rel_speed_mps = {-3.0, 0.0, 3.0};
+  int max_evaluations = 600;  // per start
+};
+
+// The residual samples of one run.
+struct ResidualSamples {
+  std::string run;
+  std::vector<ResidualInput> x;
+  std::vector<double> t_s, y_mps2;
+};
+
+std::vector<ResidualSamples> ResidualSamplesOf(const IdmHuman& prior, const std::vector<HitlRun>& runs,
+                                               const ResidualGpTrainOptions& options);
+// The summed negative log marginal likelihood of `data` under `params` (inducing unused).
+double ResidualNegLogLikelihood(const ResidualGpParams& params, const std::vector<ResidualSamples>& data);
+
+ResidualGpModel TrainResidualGp(const IdmHuman& prior, const std::string& prior_file, const std::string& prior_profile,
+                                const std::vector<HitlRun>& runs, const ResidualGpTrainOptions& options,
+                                std::vector<std::string>* log);
+
+}  // namespace mixsim
