@@ -10,9 +10,12 @@ class TrainCli final : public CliCommand {
  public:
   CLI::App* Register(CLI::App* app) override {
     CLI::App* cmd = app->add_subcommand("train", "Train a human-driver model on driving logs");
-    cmd->add_option("--type", a_.type, "Model: arx_gp (eq. 10a), idm (closed-loop IDM, profiles, OU) or "
-                    "gap_learned (idm plus a correction fitted on rollout error)")
-        ->capture_default_str()->check(CLI::IsMember({"arx_gp", "idm", "gap_learned"}));
+    cmd->add_option("--type", a_.type, "Model: arx_gp (eq. 10a), idm (closed-loop IDM, profiles, OU), "
+                    "gap_learned (idm plus a correction fitted on rollout error) or residual_gp (what a "
+                    "controller learns online about a human against --prior)")
+        ->capture_default_str()->check(CLI::IsMember({"arx_gp", "idm", "gap_learned", "residual_gp"}));
+    cmd->add_option("--prior", a_.prior, "residual_gp: the human model file (idm or gap_learned) it is taken against");
+    cmd->add_option("--prior-profile", a_.prior_profile, "residual_gp: that file's profile")->capture_default_str();
     cmd->add_option("--runs", a_.runs, "Run CSVs (data/hitl/ format)")->required()->expected(1, -1);
     cmd->add_option("--out", a_.out, "Model file to write (YAML)")->required();
     cmd->add_option("--inducing", a_.inducing, "FITC inducing points")->capture_default_str()

@@ -15,6 +15,9 @@
 #include "models/gap_learned/evaluation.h"
 #include "models/gap_learned/model_file.h"
 #include "models/gap_learned/training.h"
+#include "models/human_prior.h"
+#include "models/residual_gp/model_file.h"
+#include "models/residual_gp/training.h"
 #include "models/idm/evaluation.h"
 #include "models/idm/model_file.h"
 #include "models/idm/training.h"
@@ -160,6 +163,34 @@ int TrainGapLearned(const TrainArgs& a, const std::vector<HitlRun>& runs) {
   return 0;
 }
 
+int TrainResidual(const TrainArgs& a, const std::vector<HitlRun>& runs) {
+  if (a.prior.empty()) {
+    throw ConfigError(SourceMark{"--prior", 0, 0}, "",
+                      "expected the human model file the residual is taken against, e.g. models/human_hitl.yaml");
+  }
+  std::shared_ptr<const IdmHuman> prior;
+  try {
+    prior = ReadHumanPrior(a.prior, a.prior_profile);
+  } catch (const std::out_of_range& e) {
+    throw ConfigError(SourceMark{"--prior-profile", 0, 0}, "", e.what());
+  }
+  std::vector<std::string> log;
+  const auto t0 = std::chrono::steady_clock::now();
+  ResidualGpTrainOptions o;
+  o.subsample = a.subsample;
+  const ResidualGpModel model = TrainResidualGp(*prior, a.prior, a.prior_profile, runs, o, &log);
+  for (const std::string& line : log) std::cout << line << "\n";
+  WriteAtomically(a.out, ResidualGpModelToYaml(model), "model file");
+  const ResidualGpParams& p = model.params;
+  std::printf("length scales %.3g m, %.3g m/s, %.3g m/s; sigma_f %.3g m/s^2; eta %.3g m/s^2, theta %.3g s; white "
+              "%.3g m/s^2\n",
+              p.length_scale[0], p.length_scale[1], p.length_scale[2], p.signal_std_mps2, p.ou_std_mps2, p.ou_theta_s,
+              p.white_std_mps2);
+  std::printf("trained on %zu runs, %d residual samples, in %.1f s; wrote %s\n", runs.size(), model.provenance.samples,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
+  return 0;
+}
+
 // Evaluation of a model of the human-model kind (idm, gap_learned): its nominal part,
 // its drivers, and how to retrain it without a run.
 struct HumanModelUnderTest {
@@ -217,6 +248,7 @@ int TrainCommand(const TrainArgs& a) {
   CheckOutputFile(a.out, "model file");
   const std::vector<HitlRun> runs = LoadRuns(a.runs, a.keep_collisions);
   if (a.type == "idm") return TrainIdm(a, runs);
+  if (a.type == "residual_gp") return TrainResidual(a, runs);
   if (a.type == "gap_learned") return TrainGapLearned(a, runs);
   HvTrainReport report;
   const auto t0 = std::chrono::steady_clock::now();

@@ -8,7 +8,7 @@
 namespace mixsim {
 
 struct TrainArgs {
-  std::string type = "arx_gp";  // arx_gp | idm | gap_learned
+  std::string type = "arx_gp";  // arx_gp | idm | gap_learned | residual_gp
   std::vector<std::string> runs;
   std::string out;
   int inducing = 20;
@@ -19,6 +19,9 @@ struct TrainArgs {
   bool keep_collisions = false;
   // gap_learned: the correction's selection grids (empty: the defaults of GapLearnedTrainOptions).
   std::vector<double> speed_gains_per_s, gap_gains_per_s2, ridges;
+  // residual_gp: the human model file (and profile) the residual is taken against.
+  std::string prior;
+  std::string prior_profile = "pooled";
 };
 int TrainCommand(const TrainArgs& a);
 

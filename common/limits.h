@@ -19,5 +19,6 @@ inline constexpr double kMaxSpeedMps = 1000.0;                // a state faster 
 inline constexpr std::int64_t kMaxSweepRuns = 1'000'000;      // the runs of one sweep plan
 inline constexpr double kMaxSensorGapStdM = 10.0;             // sensing.gap_std_m
 inline constexpr double kMaxSensorSpeedStdMps = 10.0;         // sensing.speed_std_mps
+inline constexpr double kMaxSpacingM = 1000.0;                // controller.params.spacing_gap_m
 
 }  // namespace mixsim::limits

@@ -100,6 +100,85 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return m.min_ttc_s; };
   add(d);
 
+  // SUMO's surrogate safety measures per following pair (sim/metrics.h).
+  d = {};
+  d.key = "time_ttc_below_1_5_s", d.label = "time TTC < 1.5 s", d.unit = "s", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety, d.decimals = 1;
+  d.values = [](const RunMetrics& m) { return m.time_ttc_below_1_5_s; };
+  add(d);
+
+  d = {};
+  d.key = "time_ttc_below_3_s", d.label = "time TTC < 3 s", d.unit = "s", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.decimals = 1, d.in_table = false;
+  d.values = [](const RunMetrics& m) { return m.time_ttc_below_3_s; };
+  add(d);
+
+  d = {};
+  d.key = "max_drac_mps2", d.label = "max DRAC", d.unit = "m/s²", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety;
+  d.values = [](const RunMetrics& m) { return m.max_drac_mps2; };
+  add(d);
+
+  d = {};
+  d.key = "time_drac_above_3_4_s", d.label = "time DRAC > 3.4 m/s²", d.unit = "s", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.decimals = 1, d.in_table = false;
+  d.values = [](const RunMetrics& m) { return m.time_drac_above_3_4_s; };
+  add(d);
+
+  d = {};
+  d.key = "min_time_headway_s", d.label = "min time headway", d.unit = "s", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kLowest, d.section = ReportSection::kSafety, d.non_finite_text = "never moving";
+  d.values = [](const RunMetrics& m) { return m.min_time_headway_s; };
+  add(d);
+
+  // The chance constraint (17g) as realised: the share of steps with the last AV-HV gap
+  // >= Delta, over every step and over the attainable ones (sim/metrics.h), and the
+  // counts they are made of (the sweeps pool them).
+  // Not applicable (left out) when no step was counted.
+  const auto rate = [](std::int64_t a, std::int64_t b) {
+    return b > 0 ? One(static_cast<double>(a) / static_cast<double>(b)) : std::vector<double>{};
+  };
+  d = {};
+  d.key = "cc_satisfaction", d.label = "gap ≥ Δ, share of steps", d.decimals = 4;
+  d.section = ReportSection::kSafety;
+  d.values = [rate](const RunMetrics& m) { return rate(m.cc_satisfied, m.cc_steps); };
+  add(d);
+
+  d = {};
+  d.key = "cc_satisfaction_attainable", d.label = "gap ≥ Δ, attainable", d.decimals = 4;
+  d.section = ReportSection::kSafety;
+  d.values = [rate](const RunMetrics& m) { return rate(m.cc_attainable_satisfied, m.cc_attainable); };
+  add(d);
+
+  for (const auto& [key, field] : std::vector<std::pair<const char*, std::int64_t RunMetrics::*>>{
+           {"cc_steps", &RunMetrics::cc_steps},
+           {"cc_satisfied_steps", &RunMetrics::cc_satisfied},
+           {"cc_attainable_steps", &RunMetrics::cc_attainable},
+           {"cc_attainable_satisfied_steps", &RunMetrics::cc_attainable_satisfied}}) {
+    d = {};
+    d.key = key, d.label = key, d.integer = true, d.in_table = false;
+    d.values = [field](const RunMetrics& m) { return Count(m.*field); };
+    add(d);
+  }
+
+  // The calibration of the controller's HV prediction (sim/metrics.h): per prediction
+  // step, how many predictions were checked and how many the central intervals held.
+  d = {};
+  d.key = "hv_prediction_calibration", d.label = "HV prediction calibration", d.in_table = false;
+  d.json = [](const RunMetrics& m, Json* j) {
+    if (m.calibration.empty()) {
+      *j = nullptr;
+      return;
+    }
+    Json levels = Json::array(), covered = Json::array();
+    for (std::size_t l = 0; l < kCalibrationLevels.size(); ++l) {
+      levels.push_back(kCalibrationLevels[l]);
+      covered.push_back(m.calibration.covered[l]);
+    }
+    *j = Json{{"levels", levels}, {"trials", m.calibration.trials}, {"covered", covered}};
+  };
+  add(d);
+
   d = {};
   d.key = "max_decel_mps2", d.label = "max decel", d.unit = "m/s²", d.shape = MetricShape::kPerVehicle;
   d.summary = MetricSummary::kHighest, d.section = ReportSection::kSafety;
@@ -176,6 +255,11 @@ std::vector<MetricDef> MakeBuiltin() {
   d.key = "slack_steps", d.label = "steps with slack", d.integer = true;
   d.section = ReportSection::kDistanceAndGap;
   d.values = [](const RunMetrics& m) { return Count(m.slack_steps); };
+  add(d);
+
+  d = {};
+  d.key = "relaxed_steps", d.label = "steps with Δ out of reach", d.integer = true;
+  d.values = [](const RunMetrics& m) { return Count(m.relaxed_steps); };
   add(d);
 
   d = {};

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/normal_quantile.h"
+
 namespace mixsim {
 
 TimingStats ComputeTimingStats(std::vector<double> x) {
@@ -51,6 +53,16 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   steps_av_hv_below_delta_ = 0;
   steps_off_road_ = 0;
   if (!s.telemetry.empty()) m_.max_lateral_m.assign(world.NumAvs() + 1, 0.0);
+  const std::size_t pairs = static_cast<std::size_t>(world.NumAvs());
+  m_.time_ttc_below_1_5_s.assign(pairs, 0.0);
+  m_.time_ttc_below_3_s.assign(pairs, 0.0);
+  m_.max_drac_mps2.assign(pairs, 0.0);
+  m_.time_drac_above_3_4_s.assign(pairs, 0.0);
+  m_.min_time_headway_s.assign(pairs, inf);
+  steps_ttc_low_.assign(pairs, 0);
+  steps_ttc_high_.assign(pairs, 0);
+  steps_drac_high_.assign(pairs, 0);
+  plans_.clear();
   controller_times_.reserve(static_cast<size_t>(world.Steps()));
 }
 
@@ -96,8 +108,70 @@ bool MetricsCollector::SampleRoad(const SimState& s) {
   return off;
 }
 
+void MetricsCollector::SampleSafety(const SimState& s) {
+  const int n = world_->NumAvs();
+  for (int i = 0; i < n; ++i) {
+    const double v_front = s.av_v_mps[i];
+    const double v_back = i + 1 < n ? s.av_v_mps[i + 1] : s.hv_v_mps;
+    const double g = std::max(0.0, BumperGapM(*world_, s, i));
+    if (v_back > 0.0) m_.min_time_headway_s[i] = std::min(m_.min_time_headway_s[i], g / v_back);
+    const double closing = v_back - v_front;
+    if (!(closing > 0.0)) continue;
+    const double ttc = g / closing;
+    const double drac = g > 0.0 ? closing * closing / (2.0 * g) : std::numeric_limits<double>::infinity();
+    steps_ttc_low_[i] += ttc < kTtcLowS;
+    steps_ttc_high_[i] += ttc < kTtcHighS;
+    steps_drac_high_[i] += drac > kDracHighMps2;
+    m_.max_drac_mps2[i] = std::max(m_.max_drac_mps2[i], drac);
+  }
+  // The chance constraint and whether it was attainable (metrics.h).
+  const double gap = Gaps(s).back();
+  const bool satisfied = !(gap < world_->delta_m - kBelowDeltaMargin_m);
+  const SpeedCeiling& ceiling = world_->reference.ceiling;
+  const double limit = std::min(world_->limits.v_max_mps, ceiling.empty() ? world_->limits.v_max_mps : ceiling.AtStep(s.step));
+  bool boxed = s.av_v_mps[0] >= limit - kBoxedSpeedMps;
+  for (int i = 1; i < n && boxed; ++i) boxed = s.av_p_m[i - 1] - s.av_p_m[i] <= world_->delta_m + kBoxedGapM;
+  const bool attainable = satisfied || !boxed;
+  ++m_.cc_steps;
+  m_.cc_satisfied += satisfied;
+  m_.cc_attainable += attainable;
+  m_.cc_attainable_satisfied += attainable && satisfied;
+}
+
+void MetricsCollector::SampleCalibration(const SimState& s) {
+  static const std::array<double, kCalibrationLevels.size()> z = [] {
+    std::array<double, kCalibrationLevels.size()> q{};
+    for (std::size_t l = 0; l < q.size(); ++l) q[l] = NormalQuantile(0.5 + 0.5 * kCalibrationLevels[l]);
+    return q;
+  }();
+  Calibration& c = m_.calibration;
+  for (const Plan& p : plans_) {
+    const std::int64_t i = s.step - p.step;
+    if (i < 1 || i > static_cast<std::int64_t>(p.mean_m.size())) continue;
+    const std::size_t k = static_cast<std::size_t>(i - 1);
+    if (c.trials.size() <= k) {
+      c.trials.resize(k + 1, 0);
+      for (auto& v : c.covered) v.resize(k + 1, 0);
+    }
+    ++c.trials[k];
+    const double e = std::abs(s.hv_p_m - p.mean_m[k]);
+    for (std::size_t l = 0; l < z.size(); ++l) c.covered[l][k] += e <= z[l] * p.std_m[k];
+  }
+}
+
 void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   Sample(before);
+  SampleSafety(before);
+  SampleCalibration(before);
+  // The plan made now predicts the states after it; one with no HV sigma (a nominal MPC,
+  // a controller without a plan) has no interval to check.
+  const Diagnostics& d = rec.diagnostics;
+  bool has_sigma = false;
+  for (const double sd : d.plan_hv_std_m) has_sigma = has_sigma || sd > 0.0;
+  if (d.plan_steps > 0 && has_sigma && static_cast<int>(d.plan_hv_p_m.size()) == d.plan_steps) {
+    while (!plans_.empty() && before.step - plans_.front().step >= d.plan_steps) plans_.erase(plans_.begin());
+    plans_.push_back(Plan{before.step, d.plan_hv_p_m, d.plan_hv_std_m});
+  }
   if (SampleRoad(before)) ++steps_off_road_;
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
@@ -108,6 +182,7 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   controller_times_.push_back(rec.controller_time_s);
   if (!IsSuccess(rec.diagnostics.status)) ++m_.solver_failures;  // solved_with_slack is a success
   if (rec.diagnostics.status == SolveStatus::kSolvedWithSlack) ++m_.slack_steps;
+  if (rec.diagnostics.status == SolveStatus::kSolvedRelaxed) ++m_.relaxed_steps;
   m_.slack_integral_m_s += rec.diagnostics.slack_max_m * world_->dt_s;
   if (rec.diagnostics.fallback_used) ++m_.fallback_steps;
   if (rec.clamped_commands > 0) ++m_.clamped_steps;
@@ -130,6 +205,7 @@ void MetricsCollector::SampleAcceleration(const SimState& s) {
 
 void MetricsCollector::OnEnd(const SimState& s) {
   Sample(s);
+  SampleCalibration(s);
   SampleRoad(s);
   SampleAcceleration(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
   m_.distance_m.clear();
@@ -140,6 +216,11 @@ void MetricsCollector::OnEnd(const SimState& s) {
   m_.time_below_delta_s = static_cast<double>(steps_below_delta_) * world_->dt_s;
   m_.time_below_delta_av_hv_s = static_cast<double>(steps_av_hv_below_delta_) * world_->dt_s;
   m_.off_road_s = static_cast<double>(steps_off_road_) * world_->dt_s;
+  for (std::size_t i = 0; i < steps_ttc_low_.size(); ++i) {
+    m_.time_ttc_below_1_5_s[i] = static_cast<double>(steps_ttc_low_[i]) * world_->dt_s;
+    m_.time_ttc_below_3_s[i] = static_cast<double>(steps_ttc_high_[i]) * world_->dt_s;
+    m_.time_drac_above_3_4_s[i] = static_cast<double>(steps_drac_high_[i]) * world_->dt_s;
+  }
   m_.sim_time_s = s.t_s;
 }
 

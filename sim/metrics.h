@@ -2,6 +2,7 @@
 // each is written to metrics.json, the table and the report: sim/metric_list.h.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +26,35 @@ TimingStats ComputeTimingStats(std::vector<double> samples_s);
 // tolerance for a length, far below anything a vehicle can resolve.
 inline constexpr double kBelowDeltaMargin_m = 1e-6;
 
+// Surrogate safety measures of a following pair, as SUMO's SSM device defines them
+// (SUMO documentation, "SSM Device"): with the bumper-to-bumper gap g and the closing
+// speed dv = v_follower - v_leader > 0,
+//   TTC = g / dv,  DRAC = dv^2 / (2 g),  time headway = g / v_follower (v_follower > 0).
+inline constexpr double kTtcLowS = 1.5, kTtcHighS = 3.0;  // s: "critical" and "uncomfortable"
+inline constexpr double kDracHighMps2 = 3.4;  // m/s^2: a hard braking to avoid the crash (Archer 2005)
+
+// The chance constraint's attainable steps (docs/worlds.md, "Chance constraint"): a step
+// with the AV-HV gap below Delta is unattainable when the platoon was boxed in, so that
+// no command could have moved the last AV further from the human at that moment: the
+// leader at its hard limit (the world's speed ceiling, or v_max; within kBoxedSpeedMps)
+// and every follower at Delta behind the AV in front (within kBoxedGapM). Every other
+// step is attainable. Nothing of it is the controller's say: it is a fact of the realised
+// states and the world's limits, and a platoon boxed in is the most a controller can do
+// for the gap behind it, so no controller gains by reaching it.
+inline constexpr double kBoxedSpeedMps = 0.05;
+inline constexpr double kBoxedGapM = 0.01;
+
+// The levels of the predictive intervals whose coverage is measured (two-sided, central).
+inline constexpr std::array<double, 4> kCalibrationLevels = {0.5, 0.9, 0.95, 0.99};
+
+// How often the controller's predicted HV position (plan.csv's mean and sigma) held the
+// realised one, per prediction step i = 1..N (index i - 1) and level.
+struct Calibration {
+  std::vector<std::int64_t> trials;                            // N
+  std::array<std::vector<std::int64_t>, kCalibrationLevels.size()> covered;  // [level][i - 1]
+  bool empty() const { return trials.empty(); }
+};
+
 struct RunMetrics {
   std::vector<double> distance_m;  // av1..avN, then hv
   double min_gap_av_av_m = 0.0;    // over all AV pairs and states (inf with one AV)
@@ -35,6 +65,7 @@ struct RunMetrics {
   // Σ_k slack_max_m · dt over the steps: how much AV-HV gap slack the plans needed, m·s.
   double slack_integral_m_s = 0.0;
   int slack_steps = 0;  // steps whose status was solved_with_slack
+  int relaxed_steps = 0;  // steps whose status was solved_relaxed (an AV-AV row out of reach)
   // Every pair coming into contact (sim/collisions.h), in order; `collisions` is
   // their number.
   std::vector<CollisionEvent> collision_events;
@@ -47,6 +78,15 @@ struct RunMetrics {
   // (inf if never closing). Per vehicle (av1..avN, hv): the largest deceleration and
   // the largest |jerk| from one period's acceleration to the next.
   std::vector<double> min_ttc_s;
+  // Per consecutive pair (SUMO's SSM): time with TTC below 1.5 s and 3 s, the largest
+  // DRAC and the time with DRAC above 3.4 m/s^2, the smallest time headway.
+  std::vector<double> time_ttc_below_1_5_s, time_ttc_below_3_s;
+  std::vector<double> max_drac_mps2, time_drac_above_3_4_s;
+  std::vector<double> min_time_headway_s;
+  // The chance constraint on the last AV-HV gap: steps, and those with the gap >= Delta,
+  // over every step and over the attainable ones.
+  std::int64_t cc_steps = 0, cc_satisfied = 0, cc_attainable = 0, cc_attainable_satisfied = 0;
+  Calibration calibration;
   std::vector<double> max_decel_mps2;
   std::vector<double> max_jerk_mps3;
   // Physics plants only (empty / 0 otherwise). Per vehicle: the largest |offset| of
@@ -93,6 +133,14 @@ class MetricsCollector final : public RunObserver {
   std::int64_t steps_below_delta_ = 0;
   std::int64_t steps_av_hv_below_delta_ = 0;
   std::int64_t steps_off_road_ = 0;
+  std::vector<std::int64_t> steps_ttc_low_, steps_ttc_high_, steps_drac_high_;
+  struct Plan {
+    std::int64_t step = 0;
+    std::vector<double> mean_m, std_m;
+  };
+  std::vector<Plan> plans_;  // the last N plans with an HV prediction, oldest first
+  void SampleSafety(const SimState& s);
+  void SampleCalibration(const SimState& s);
 };
 
 // av1..avN, hv: the names files and tables use (common/run_files.h).

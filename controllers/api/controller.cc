@@ -11,6 +11,7 @@ const char* ToString(SolveStatus status) {
     case SolveStatus::kMaxIterations: return "max_iterations";
     case SolveStatus::kFailed: return "failed";
     case SolveStatus::kSolvedWithSlack: return "solved_with_slack";
+    case SolveStatus::kSolvedRelaxed: return "solved_relaxed";
   }
   return "unknown";
 }

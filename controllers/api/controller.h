@@ -95,12 +95,15 @@ enum class SolveStatus : int {
   // Solved, but the plan needed AV-HV gap slack above the controller's tolerance:
   // the soft constraint (17g) could not be met, so the plan is the best compromise.
   kSolvedWithSlack = 6,
+  // Solved, but the measured state left a hard AV-AV gap of Delta out of reach (a plant
+  // that does not follow the plan exactly), so those rows held what could be reached.
+  kSolvedRelaxed = 7,
 };
 
 const char* ToString(SolveStatus status);
 inline bool IsSuccess(SolveStatus s) {
   return s == SolveStatus::kNoSolver || s == SolveStatus::kOptimal ||
-         s == SolveStatus::kAcceptable || s == SolveStatus::kSolvedWithSlack;
+         s == SolveStatus::kAcceptable || s == SolveStatus::kSolvedWithSlack || s == SolveStatus::kSolvedRelaxed;
 }
 
 struct Diagnostics {

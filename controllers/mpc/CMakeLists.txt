@@ -8,6 +8,7 @@ add_library(mixsim_mpc STATIC
   fallback.cc
   feasibility.cc
   platoon_mpc.cc
+  terminal_set.cc
   human_predictor.cc
   nominal.cc)
 target_link_libraries(mixsim_mpc PUBLIC mixsim_controller_api mixsim_models Eigen3::Eigen

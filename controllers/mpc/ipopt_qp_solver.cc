@@ -275,6 +275,10 @@ IpoptQpSolver::IpoptQpSolver(const QpStructure& structure, const QpSolverOptions
   // moves by T^2 = 0.01 m per m/s^2, so the default 1e-8 on a 10 m bound already
   // shifts the accelerations by 1e-5: keep the relaxation well below tol.
   o.SetNumericValue("bound_relax_factor", 1e-10);
+  // Ipopt stops once a row is violated by at most 1e-4 (its default): a plan keeping the
+  // AV-AV gap at Delta could then take a realised gap 1e-5 below it, and at a standstill
+  // that cannot be undone. The rows are held to 1e-8.
+  o.SetNumericValue("constr_viol_tol", 1e-8);
   // QAMD ordering: ~20 % faster than MUMPS' automatic choice at N = 50, N_a = 10,
   // no different at N = 6 (mpc_bench).
   o.SetIntegerValue("mumps_pivot_order", 6);

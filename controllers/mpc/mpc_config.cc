@@ -32,6 +32,16 @@ const char* ToString(HvPredictionKind p) {
   }
 }
 
+const char* ToString(TerminalSet t) { return t == TerminalSet::kSpeedOrder ? "speed_order" : "braking"; }
+
+const char* ToString(SpacingPolicy s) {
+  switch (s) {
+    case SpacingPolicy::kConstant: return "constant";
+    case SpacingPolicy::kTimeGap: return "time_gap";
+    default: return "none";
+  }
+}
+
 MpcConfig ReadMpcConfig(ParamReader* r, const ControllerContext& ctx) {
   MpcConfig c;
   c.horizon_steps = static_cast<int>(r->Int("horizon_steps", c.horizon_steps, 1, limits::kMaxHorizonSteps));
@@ -42,9 +52,19 @@ MpcConfig ReadMpcConfig(ParamReader* r, const ControllerContext& ctx) {
   c.q_dv = r->Double("q_dv", c.q_dv, 0.0);
   c.q_da = r->Double("q_da", c.q_da, 0.0);
   c.slack_weight = r->PositiveDouble("slack_weight", c.slack_weight);
+  c.gap_margin_m = r->Double("gap_margin_m", c.gap_margin_m, 0.0, 10.0);
   c.gap_from_step = static_cast<int>(r->Int("gap_from_step", c.gap_from_step, 1, limits::kMaxHorizonSteps));
   c.slack_tolerance_m = r->Double("slack_tolerance_m", c.slack_tolerance_m, 0.0);
   c.terminal_safe_stop = r->Bool("terminal_safe_stop", c.terminal_safe_stop);
+  const std::string terminal = r->Choice("terminal_set", ToString(c.terminal_set), {"braking", "speed_order"});
+  c.terminal_set = terminal == "speed_order" ? TerminalSet::kSpeedOrder : TerminalSet::kBraking;
+  const std::string spacing = r->Choice("spacing", ToString(c.spacing), {"none", "constant", "time_gap"});
+  for (SpacingPolicy s : {SpacingPolicy::kNone, SpacingPolicy::kConstant, SpacingPolicy::kTimeGap}) {
+    if (spacing == ToString(s)) c.spacing = s;
+  }
+  c.spacing_gap_m = r->Double("spacing_gap_m", 1.2 * ctx.delta_m, ctx.delta_m, limits::kMaxSpacingM);
+  c.spacing_time_gap_s = r->Double("spacing_time_gap_s", c.spacing_time_gap_s, 0.0, 10.0);
+  c.q_spacing = r->Double("q_spacing", c.q_spacing, 0.0);
   if (r->Has("hv_prediction") && r->String("hv_prediction", "") == "driver") {
     r->Fail("hv_prediction",
             "'driver' predicted the human with the world's own driver, which no controller sees any more; write "

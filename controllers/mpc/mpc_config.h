@@ -30,6 +30,9 @@ enum class HvPredictionKind {
             // diagnostic (the value of knowing who drives), labelled in every table
 };
 
+enum class TerminalSet { kBraking, kSpeedOrder };
+enum class SpacingPolicy { kNone, kConstant, kTimeGap };
+
 // Measured with mpc_bench (emergency braking, N_a = 2..10): condensed is ~30 %
 // faster at N = 6, even at N = 20, and 2.5x slower at N = 50, where its dense
 // per-vehicle blocks make MUMPS' fronts large.
@@ -50,16 +53,33 @@ struct MpcConfig {
   // lets the HV run into the last AV; above 1e4 Ipopt needs more iterations
   // (1e6: 2.6 per step against 1.5).
   double slack_weight = 1e4;
+  // The plans keep the AV-AV gaps at Delta plus this: room for a plant that does not follow
+  // (9) exactly (Bullet's pedal loops lag a plan by centimetres), so that the gap realised
+  // still holds Delta and the next solve is not infeasible for a few millimetres.
+  double gap_margin_m = 0.0;
   // First predicted step i with gap constraints (17f)/(17g); p_1 is fixed by the
   // measured state, so i = 1 can only make the problem infeasible.
   int gap_from_step = 2;
   // A solve whose plan needs more AV-HV slack than this is SolveStatus::kSolvedWithSlack.
   double slack_tolerance_m = 0.01;
-  // Terminal safe-stopping rows v_{n,N} <= v_{n-1,N} for every follower: with (17f) at
-  // step N they make the shifted plan plus one step of full braking feasible at the
-  // next step, so a solve that succeeded is never followed by an infeasible one
-  // (controllers/README.md, "Recursive feasibility"). The paper has none.
+  // A terminal safe set for every follower: with (17f) at step N it makes the shifted
+  // plan plus one step of full braking feasible at the next step, so a solve that
+  // succeeded is never followed by an infeasible one (controllers/README.md, "Recursive
+  // feasibility"). The paper has none.
   bool terminal_safe_stop = true;
+  // kBraking: the follower can stop behind the AV in front if both brake at a_min from
+  // step N, p_{n-1,N} + D(v_{n-1,N}) - p_{n,N} - D(v_{n,N}) >= Delta, with D the exact
+  // stopping distance of (9) (terminal_set.h): a follower may be faster than its leader
+  // when the gap allows. kSpeedOrder: v_{n,N} <= v_{n-1,N}, which forbids a follower ever
+  // to catch up (and is what a world with v_min > 0, where nothing stops, gets).
+  TerminalSet terminal_set = TerminalSet::kBraking;
+  // The spacing the followers are steered to by the cost (the world's policy):
+  // q_spacing (p_{n-1,i} - p_{n,i} - d(v_{n,i}))^2 with d = spacing_gap_m + spacing_time_gap_s v
+  // (time_gap) or spacing_gap_m (constant); none: only q_follow's speed matching.
+  SpacingPolicy spacing = SpacingPolicy::kNone;
+  double spacing_gap_m = 12.0;      // at standstill, positions (1.2 Delta, Sec. VI-A)
+  double spacing_time_gap_s = 0.6;  // h
+  double q_spacing = 1.0;
   HvPredictionKind hv_prediction = HvPredictionKind::kArx;
   // hv_prediction: model: the controller's prior, one profile of an idm or gap_learned
   // model file (models/human_prior.h), read from hv_model / hv_model_profile.
@@ -95,5 +115,7 @@ MpcConfig ReadMpcConfig(ParamReader* reader, const ControllerContext& ctx);
 
 const char* ToString(QpFormulation f);
 const char* ToString(HvPredictionKind p);
+const char* ToString(TerminalSet t);
+const char* ToString(SpacingPolicy s);
 
 }  // namespace mixsim

@@ -175,7 +175,19 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
     ApplyFallback(obs, cmd, diag);
     return;
   }
-  qp_.Update(obs, hv, &full_data_);
+  // The braking terminal set is linearised, on the leader's side, at the speeds the
+  // recursive-feasibility candidate (the last plan shifted, then braking) has at step N.
+  const std::vector<double>* terminal = nullptr;
+  if (qp_.terminal_braking() && has_plan_) {
+    const int n = cfg_.horizon_steps;
+    const std::vector<double> a = ShiftedPlanThenBraking(ctx_, obs, plan_.accel_mps2, n, plan_age_ + 1);
+    terminal_speeds_ = obs.av_v_mps;
+    for (int av = 0; av < ctx_.num_avs; ++av) {
+      for (int i = 0; i < n; ++i) terminal_speeds_[av] += ctx_.dt_s * a[av * n + i];
+    }
+    terminal = &terminal_speeds_;
+  }
+  const bool relaxed = qp_.Update(obs, hv, &full_data_, terminal);
   const QpData* data = &full_data_;
   if (condensed_) {
     condensed_->Update(full_data_, &condensed_data_);
@@ -229,6 +241,11 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
   // A plan that could not keep the AV-HV gap is a compromise, not an optimum of (17).
   if (diag->slack_max_m > cfg_.slack_tolerance_m) diag->status = SolveStatus::kSolvedWithSlack;
+  // A plan that could not hold Delta (the measured state left it out of reach) says so.
+  if (relaxed) {
+    diag->status = SolveStatus::kSolvedRelaxed;
+    diag->message = "AV-AV rows relaxed: the measured state leaves Delta out of reach";
+  }
 }
 
 void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std::vector<double>* start) {
@@ -260,11 +277,12 @@ void PlatoonMpc::RepairStart(const Observation& obs, const HvCorrection& hv, std
     qp_.Rollout(obs, hv, &x);
     for (int av = 1; av < na; ++av) {
       const double gap = x[qp_.pos(av - 1, i)] - x[qp_.pos(av, i)];
-      if (gap >= ctx_.delta_m) continue;
+      const double want = ctx_.delta_m + cfg_.gap_margin_m;
+      if (gap >= want) continue;
       double& a = x[qp_.accel_var(av, i - 2)];
       const double v_before = i - 2 == 0 ? obs.av_v_mps[av] : x[qp_.vel(av, i - 2)];
       const double lowest = std::max(lim.a_min_mps2, (lim.v_min_mps - v_before) / T);
-      const double a_new = std::min(a, std::max(lowest, a - (ctx_.delta_m - gap) / (T * T)));
+      const double a_new = std::min(a, std::max(lowest, a - (want - gap) / (T * T)));
       for (int j = i; j <= n; ++j) x[qp_.pos(av, j)] -= (a - a_new) * T * T * (j - i + 1);
       a = a_new;
     }

@@ -89,6 +89,7 @@ class PlatoonMpc {
   QpIterate start_, shifted_;  // this step's start candidates
   QpResult result_;
   std::vector<double> x_full_;  // full-space point of the accepted solve
+  std::vector<double> terminal_speeds_;  // where the braking terminal set is linearised
   MpcPlan plan_;
   bool has_plan_ = false;
   int plan_age_ = 0;

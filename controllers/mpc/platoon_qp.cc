@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "controllers/mpc/terminal_set.h"
+
 namespace mixsim {
 namespace {
 
@@ -37,6 +39,11 @@ std::vector<double> HvPositionVariance(const HvCorrection& hv, double dt_s, int 
 // part a condensed row adds (T^2 (i - 1 - j) on the same column).
 constexpr double kVaryingPlaceholder = -1000.5;
 
+// How far below the extreme motions' value a relaxed AV-AV row sits (0: at it; Ipopt's
+// bound relaxation keeps an interior). A margin here would let every relaxed step give
+// the gap away by that much again.
+constexpr double kRelaxedBelowM = 0.0;
+
 PlatoonQp::PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg)
     : ctx_(ctx), cfg_(cfg), arx_(cfg.Arx()) {
   n_ = cfg.horizon_steps;
@@ -45,6 +52,15 @@ PlatoonQp::PlatoonQp(const ControllerContext& ctx, const MpcConfig& cfg)
   num_free_ = na_ * n_ + num_gap_steps();
   driver_ = cfg.hv_prediction != HvPredictionKind::kArx;
   terminal_ = cfg.terminal_safe_stop && na_ > 1;
+  // Braking needs a car that stops: v_min = 0 (braking to v_min > 0 never ends) and b > 0.
+  braking_ = cfg.terminal_set == TerminalSet::kBraking && ctx.limits.v_min_mps == 0.0 && ctx.limits.a_min_mps2 < 0.0;
+  if (terminal_) {
+    // The follower's terminal speed lies within N T (a_max - a_min) of its speed now, which
+    // spans at most this many pieces of width b T.
+    const double b = -ctx.limits.a_min_mps2;
+    terminal_pieces_ =
+        braking_ ? static_cast<int>(std::ceil(n_ * (ctx.limits.a_max_mps2 - ctx.limits.a_min_mps2) / b)) + 2 : 1;
+  }
   Build();
 }
 
@@ -72,7 +88,7 @@ double PlatoonQp::HvGapBound(const HvCorrection& hv, const std::vector<double>& 
 void PlatoonQp::Build() {
   const double T = ctx_.dt_s;
   const int num_vars = driver_ ? pos(na_ - 1, n_) + 1 : hv_pos(n_) + 1;
-  const int num_rows = num_vars - num_free_ + na_ * num_gap_steps() + (terminal_ ? na_ - 1 : 0);
+  const int num_rows = num_vars - num_free_ + na_ * num_gap_steps() + (terminal_ ? (na_ - 1) * terminal_pieces_ : 0);
   s_.num_vars = num_vars;  // the row helpers below depend on it
   s_.num_cons = num_rows;
   std::vector<Triplet> h, a;
@@ -99,6 +115,17 @@ void PlatoonQp::Build() {
       // By (9a) this is q_dv T^2 acc^2; kept on speeds as configured.
       if (i == 1) h.emplace_back(vel(av, 1), vel(av, 1), 2 * cfg_.q_dv);
       else square_of_difference(vel(av, i), vel(av, i - 1), cfg_.q_dv);
+      // The spacing policy: q (p_{n-1} - p_n - h v_n - d0)^2, its d0 terms in the gradient.
+      if (av > 0 && cfg_.spacing != SpacingPolicy::kNone) {
+        const double hgap = cfg_.spacing == SpacingPolicy::kTimeGap ? cfg_.spacing_time_gap_s : 0.0;
+        const int x[3] = {pos(av - 1, i), pos(av, i), vel(av, i)};
+        const double e[3] = {1.0, -1.0, -hgap};
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) {
+            if (e[r] != 0.0 && e[c] != 0.0) h.emplace_back(x[r], x[c], 2 * cfg_.q_spacing * e[r] * e[c]);
+          }
+        }
+      }
     }
   }
 
@@ -155,10 +182,24 @@ void PlatoonQp::Build() {
       s_.varying.push_back(VaryingEntry{hv_gap_row(i), accel_var(na_ - 1, j), kVaryingPlaceholder});
     }
   }
-  // Terminal safe stopping: no follower ends the horizon faster than the AV in front.
+  // Terminal safe set. Speed order: no follower ends the horizon faster than the AV in
+  // front. Braking: every row lies on the accelerations only (p_N and v_N are affine in
+  // them), with coefficients that depend on the pieces chosen each step: varying entries.
+  first_terminal_varying_ = static_cast<int>(s_.varying.size());
   for (int av = 1; av < na_ && terminal_; ++av) {
-    a.emplace_back(terminal_row(av), vel(av - 1, n_), 1.0);
-    a.emplace_back(terminal_row(av), vel(av, n_), -1.0);
+    if (!braking_) {
+      a.emplace_back(terminal_row(av), vel(av - 1, n_), 1.0);
+      a.emplace_back(terminal_row(av), vel(av, n_), -1.0);
+      continue;
+    }
+    for (int k = 0; k < terminal_pieces_; ++k) {
+      for (int who : {av - 1, av}) {
+        for (int j = 0; j < n_; ++j) {
+          a.emplace_back(terminal_row(av, k), accel_var(who, j), kVaryingPlaceholder);
+          s_.varying.push_back(VaryingEntry{terminal_row(av, k), accel_var(who, j), kVaryingPlaceholder});
+        }
+      }
+    }
   }
 
   s_.hessian.resize(num_vars, num_vars);
@@ -201,7 +242,9 @@ void PlatoonQp::Build() {
   }
 }
 
-void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d) const {
+bool PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d,
+                       const std::vector<double>* terminal_speeds) const {
+  bool relaxed = false;
   const double T = ctx_.dt_s;
   const VehicleLimits& lim = ctx_.limits;
   const int nv = s_.num_vars, nc = s_.num_cons;
@@ -237,6 +280,14 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
     }
     set_row(row_of(vel(av, 1)), obs.av_v_mps[av]);
     set_row(row_of(pos(av, 1)), obs.av_p_m[av] + T * obs.av_v_mps[av]);
+    if (av > 0 && cfg_.spacing != SpacingPolicy::kNone) {  // the d0 part of q (e'x - d0)^2
+      const double hgap = cfg_.spacing == SpacingPolicy::kTimeGap ? cfg_.spacing_time_gap_s : 0.0;
+      for (int i = 1; i <= n_; ++i) {
+        d->gradient[pos(av - 1, i)] += -2 * cfg_.q_spacing * cfg_.spacing_gap_m;
+        d->gradient[pos(av, i)] += 2 * cfg_.q_spacing * cfg_.spacing_gap_m;
+        d->gradient[vel(av, i)] += 2 * cfg_.q_spacing * cfg_.spacing_gap_m * hgap;
+      }
+    }
   }
 
   const std::array<double, 4> vh = HvHistory(obs), vu = LastAvHistory(obs);
@@ -256,9 +307,12 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
 
   const std::vector<double> var = HvVariance(hv);
   d->varying_values.clear();
+  ExtremeTrajectories(obs);
   for (int i = gap_from_; i <= n_; ++i) {
-    for (int av = 1; av < na_; ++av) {  // (17f)
-      d->c_lower[av_gap_row(av, i)] = ctx_.delta_m;
+    for (int av = 1; av < na_; ++av) {  // (17f), where the plant left it reachable (Extremes)
+      const double reachable = front_p_[av][i] - rear_p_[av][i] - kRelaxedBelowM;
+      d->c_lower[av_gap_row(av, i)] = std::min(ctx_.delta_m + cfg_.gap_margin_m, reachable);
+      relaxed = relaxed || reachable < ctx_.delta_m;
       d->c_upper[av_gap_row(av, i)] = kQpInf;
     }
     // (17g) tightened by Phi^-1(p_def) sqrt(Sigma_i), a constant per solve (HvGapBound).
@@ -277,10 +331,74 @@ void PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
       d->c_lower[hv_gap_row(i)] += rhs;
     }
   }
-  for (int av = 1; av < na_ && terminal_; ++av) {
+  for (int av = 1; av < na_ && terminal_ && !braking_; ++av) {
     d->c_lower[terminal_row(av)] = 0.0;
     d->c_upper[terminal_row(av)] = kQpInf;
   }
+  if (terminal_braking()) relaxed = UpdateTerminalBraking(obs, terminal_speeds, d) || relaxed;
+  return relaxed;
+}
+
+void PlatoonQp::ExtremeTrajectories(const Observation& obs) const {
+  const VehicleLimits& lim = ctx_.limits;
+  const double T = ctx_.dt_s;
+  front_p_.assign(na_, std::vector<double>(n_ + 1, 0.0));
+  front_v_ = rear_p_ = rear_v_ = front_p_;
+  for (int av = 1; av < na_; ++av) {
+    double pf = obs.av_p_m[av - 1], vf = obs.av_v_mps[av - 1], pr = obs.av_p_m[av], vr = obs.av_v_mps[av];
+    for (int i = 0; i <= n_; ++i) {
+      front_p_[av][i] = pf;
+      front_v_[av][i] = vf;
+      rear_p_[av][i] = pr;
+      rear_v_[av][i] = vr;
+      pf += T * vf;
+      pr += T * vr;
+      // The front at its most (the leader under its limit, as Update() bounds it), the rear braking.
+      double top = lim.v_max_mps;
+      if (av - 1 == 0 && static_cast<int>(obs.v_limit_mps.size()) > i) {
+        top = std::min(top, std::max(obs.v_limit_mps[i], obs.av_v_mps[0] + T * lim.a_min_mps2 * (i + 1)));
+      }
+      vf = std::max(lim.v_min_mps, std::min(top, vf + T * lim.a_max_mps2));
+      vr = std::max(lim.v_min_mps, vr + T * lim.a_min_mps2);
+    }
+  }
+}
+
+bool PlatoonQp::UpdateTerminalBraking(const Observation& obs, const std::vector<double>* terminal_speeds,
+                                      QpData* d) const {
+  bool relaxed = false;
+  // Row k of follower n, with m_l the leader's piece (at its linearisation speed) and m
+  // the follower's k-th piece over its reachable terminal speeds:
+  //   p_{n-1,N} + s_l v_{n-1,N} - p_{n,N} - s_m v_{n,N} >= Delta - c_l + c_m
+  // (s, c: slope and intercept, terminal_set.h), with p_N = p_0 + T N v_0 + T^2 sum_j (N-1-j) a_j
+  // and v_N = v_0 + T sum_j a_j.
+  const VehicleLimits& lim = ctx_.limits;
+  const double T = ctx_.dt_s, b = -lim.a_min_mps2;
+  const int n = n_;
+  auto braked = [&](int av) { return std::max(0.0, obs.av_v_mps[av] - n * T * b); };
+  for (int av = 1; av < na_; ++av) {
+    const double v_lin = terminal_speeds ? (*terminal_speeds)[av - 1] : braked(av - 1);
+    const StoppingPiece lead = StoppingPieceOf(StoppingPieceIndex(v_lin, b, T), b, T);
+    const double v0 = obs.av_v_mps[av];
+    const int m_lo = StoppingPieceIndex(std::max(0.0, v0 + n * T * lim.a_min_mps2), b, T);
+    const int m_hi = StoppingPieceIndex(std::min(lim.v_max_mps, v0 + n * T * lim.a_max_mps2), b, T);
+    const double vl0 = obs.av_v_mps[av - 1];
+    for (int k = 0; k < terminal_pieces_; ++k) {
+      const StoppingPiece f = StoppingPieceOf(std::min(m_lo + k, m_hi), b, T);
+      const double known = obs.av_p_m[av - 1] + T * n * vl0 + lead.slope_s * vl0 - obs.av_p_m[av] - T * n * v0 -
+                           f.slope_s * v0;
+      // As (17f): relaxed to what the extreme motions (front at its most, rear braking) reach.
+      const double reachable = front_p_[av][n] + lead.slope_s * front_v_[av][n] - rear_p_[av][n] -
+                               f.slope_s * rear_v_[av][n] - known - kRelaxedBelowM;
+      const double wanted = ctx_.delta_m + cfg_.gap_margin_m - lead.intercept_m + f.intercept_m - known;
+      d->c_lower[terminal_row(av, k)] = std::min(wanted, reachable);
+      relaxed = relaxed || reachable < wanted - cfg_.gap_margin_m;
+      d->c_upper[terminal_row(av, k)] = kQpInf;
+      for (int j = 0; j < n; ++j) d->varying_values.push_back(T * T * (n - 1 - j) + T * lead.slope_s);
+      for (int j = 0; j < n; ++j) d->varying_values.push_back(-T * T * (n - 1 - j) - T * f.slope_s);
+    }
+  }
+  return relaxed;
 }
 
 void PlatoonQp::Rollout(const Observation& obs, const HvCorrection& hv,

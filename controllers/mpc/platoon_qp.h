@@ -48,7 +48,13 @@ class PlatoonQp {
 
   // The step-k vectors: cost terms on the reference, bounds, and the constants of
   // the equalities (measured state) and of the gap rows (tightening).
-  void Update(const Observation& obs, const HvCorrection& hv, QpData* data) const;
+  // `terminal_speeds_mps` (N_a values, terminal_set: braking): where the leader side of
+  // each follower's terminal row is linearised, the AVs' speeds at step N of the
+  // recursive-feasibility candidate (the previous plan shifted, then braking); null:
+  // every AV braking from the measured state.
+  // Returns true when some AV-AV row had to be relaxed (ExtremeTrajectories()).
+  bool Update(const Observation& obs, const HvCorrection& hv, QpData* data,
+              const std::vector<double>* terminal_speeds_mps = nullptr) const;
   // Fills the states of x from its accelerations by (9), (17c), (17d): the
   // equality rows, solved forward. x must have structure().num_vars entries.
   void Rollout(const Observation& obs, const HvCorrection& hv, std::vector<double>* x) const;
@@ -81,12 +87,27 @@ class PlatoonQp {
     return num_states() + (av - 1) * num_gap_steps() + (i - gap_from_);
   }
   int hv_gap_row(int i) const { return num_states() + (na_ - 1) * num_gap_steps() + i - gap_from_; }
-  // v_{av-1,N} - v_{av,N} >= 0, av = 1..N_a-1 (terminal_safe_stop).
-  int terminal_row(int av) const { return num_states() + na_ * num_gap_steps() + av - 1; }
+  // The terminal rows of follower av = 1..N_a-1 (terminal_safe_stop): speed_order,
+  // v_{av-1,N} - v_{av,N} >= 0 (k = 0); braking, one row per piece k = 0..terminal_pieces()-1
+  // of the follower's stopping distance over its reachable terminal speeds (terminal_set.h).
+  int terminal_row(int av, int k = 0) const {
+    return num_states() + na_ * num_gap_steps() + (av - 1) * terminal_pieces_ + k;
+  }
+  int terminal_pieces() const { return terminal_pieces_; }
   bool has_terminal_rows() const { return terminal_; }
+  bool terminal_braking() const { return terminal_ && braking_; }
 
  private:
   void Build();
+  bool UpdateTerminalBraking(const Observation& obs, const std::vector<double>* terminal_speeds, QpData* d) const;
+  // The AV-AV rows hold from the measured state whenever some motion can keep them: on a
+  // plant that follows (9) the recursive-feasibility argument says so; on one that does
+  // not (Bullet), the measured state can leave Delta out of reach for a few steps (a stop
+  // that settles a few millimetres short). Then each row is relaxed to what the extreme
+  // motions reach, the front at its most and the rear braking: the most any plan can do.
+  // front_p_[av][i] etc., i = 0..N, for the pair (av - 1, av).
+  void ExtremeTrajectories(const Observation& obs) const;
+  mutable std::vector<std::vector<double>> front_p_, front_v_, rear_p_, rear_v_;
 
   ControllerContext ctx_;
   MpcConfig cfg_;
@@ -94,6 +115,9 @@ class PlatoonQp {
   int n_ = 0, na_ = 0, gap_from_ = 0, num_free_ = 0;
   bool driver_ = false;    // hv_prediction: model or oracle (the HV is the model's linearisation)
   bool terminal_ = false;  // terminal safe-stopping rows present
+  bool braking_ = false;   // ... as the braking set (else speed order)
+  int terminal_pieces_ = 0;  // rows per follower
+  int first_terminal_varying_ = 0;  // index of the first terminal entry in s_.varying
   QpStructure s_;
 };
 

@@ -86,7 +86,12 @@ TEST(MetricList, KeysAreUniqueAndKeepMetricsJsonsNames) {
                                          "collisions", "max_lateral_m", "off_road_s", "controller_time_s",
                                          "solver_failures", "fallback_steps", "clamped_steps", "slack_max_m", "steps", "sim_time_s",
                                          "wall_time_s", "slack_integral_m_s", "slack_steps", "ended_by",
-                                         "first_collision", "collision_events"}));
+                                         "first_collision", "collision_events", "time_ttc_below_1_5_s",
+                                         "time_ttc_below_3_s", "max_drac_mps2", "time_drac_above_3_4_s",
+                                         "min_time_headway_s", "cc_satisfaction", "cc_satisfaction_attainable",
+                                         "cc_steps", "cc_satisfied_steps", "cc_attainable_steps",
+                                         "cc_attainable_satisfied_steps", "hv_prediction_calibration",
+                                         "relaxed_steps"}));
 }
 
 TEST(MetricList, TableShowsTheWorstOfPerPairMetricsAndPaperValues) {

@@ -67,7 +67,8 @@ TEST(NominalMpcParams, ExactErrorMessages) {
             "w.yaml:8:5: controller.params.horizon_steps: expected an integer in [1, 200], got 'six'");
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
             "w.yaml:8:3: controller.params.horizon: unknown key; expected one of horizon_steps, q_ref, "
-            "q_follow, r_acc, q_dv, q_da, slack_weight, gap_from_step, slack_tolerance_m, terminal_safe_stop, "
+            "q_follow, r_acc, q_dv, q_da, slack_weight, gap_margin_m, gap_from_step, slack_tolerance_m, "
+            "terminal_safe_stop, terminal_set, spacing, spacing_gap_m, spacing_time_gap_s, q_spacing, "
             "hv_prediction, hv_model, hv_model_profile, tol, max_iter, warm_start, formulation, "
             "arx_c, arx_b, fallback_time_gap_s, fallback_brake_mps2, got 'horizon'");
   EXPECT_EQ(CreateError(MakeParams({{"r_acc", {"0"}}})),
@@ -88,6 +89,12 @@ TEST(NominalMpcParams, ExactErrorMessages) {
             "w.yaml:8:5: controller.params.formulation: expected auto, full or condensed, got 'dense'");
   EXPECT_EQ(CreateError(MakeParams({{"warm_start", {"yes"}}})),
             "w.yaml:8:5: controller.params.warm_start: expected true or false, got 'yes'");
+  EXPECT_EQ(CreateError(MakeParams({{"spacing", {"tight"}}})),
+            "w.yaml:8:5: controller.params.spacing: expected none, constant or time_gap, got 'tight'");
+  EXPECT_EQ(CreateError(MakeParams({{"spacing_gap_m", {"5"}}})),
+            "w.yaml:8:5: controller.params.spacing_gap_m: expected a number in [10, 1000], got 5");
+  EXPECT_EQ(CreateError(MakeParams({{"terminal_set", {"none"}}})),
+            "w.yaml:8:5: controller.params.terminal_set: expected braking or speed_order, got 'none'");
 }
 
 // The MPC's model of the human is its own: a model file its parameters name, or, as a

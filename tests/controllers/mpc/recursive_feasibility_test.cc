@@ -2,8 +2,10 @@
 // feasibility"), as a property over random states: whenever a solve succeeded, the
 // plan shifted by one step and continued by full braking satisfies every hard
 // constraint of the next step's problem (speed and acceleration bounds, (17f) from
-// gap_from_step, the terminal rows; the states have no ceiling), so that problem is
-// feasible; and the MPC then solves it.
+// gap_from_step, the braking terminal set; the states have no ceiling), so that problem
+// is feasible; and the MPC then solves it. The set lets a follower end the horizon
+// faster than the AV in front when the gap allows (the old speed order did not).
+#include "controllers/mpc/terminal_set.h"
 #include "tests/controllers/mpc/fixtures.h"
 
 namespace mixsim {
@@ -55,44 +57,75 @@ TEST_P(RecursiveFeasibility, ShiftedPlanThenBrakingKeepsEveryHardConstraint) {
   ASSERT_TRUE(cfg.terminal_safe_stop);
   const int n = c.horizon;
   std::mt19937 rng(77 + 13 * c.num_avs + n);
-  int solved = 0, next_solved = 0;
+  int solved = 0, next_solved = 0, faster = 0;
   for (int trial = 0; trial < 40; ++trial) {
     PlatoonMpc mpc(ctx, cfg);
     Observation obs = RandomState(&rng, c.num_avs, n);
     const Solved s = StepOnce(&mpc, obs);
-    if (!IsSuccess(s.diag.status) || s.diag.fallback_used) continue;
+    // A random state may lie outside the safe set (a follower too fast to stop behind its
+    // leader): its rows are relaxed (solved_relaxed), and the argument starts from a plan
+    // that keeps them, so such a state is no premise.
+    if (!IsSuccess(s.diag.status) || s.diag.fallback_used || s.diag.status == SolveStatus::kSolvedRelaxed) continue;
     ++solved;
     const std::vector<double> plan = mpc.last_plan()->accel_mps2;
     const Observation next = Advance(ctx, obs, s.cmd);
     const std::vector<double> a = ShiftedPlanThenBraking(ctx, next, plan, n, 1);
     // Bounds and (17f), from the next measured state.
     EXPECT_TRUE(PlanStillFeasible(ctx, cfg, next, a, n, 0)) << "trial " << trial;
-    std::vector<double> v = next.av_v_mps;
+    std::vector<double> v = next.av_v_mps, p = next.av_p_m;
     for (int i = 0; i < n; ++i) {
       for (int av = 0; av < c.num_avs; ++av) {
         EXPECT_GE(a[av * n + i], ctx.limits.a_min_mps2 - 1e-9);
         EXPECT_LE(a[av * n + i], ctx.limits.a_max_mps2 + 1e-9);
+        p[av] += ctx.dt_s * v[av];
         v[av] += ctx.dt_s * a[av * n + i];
       }
     }
-    for (int av = 1; av < c.num_avs; ++av) {  // the terminal rows
-      EXPECT_LE(v[av], v[av - 1] + 1e-6) << "trial " << trial << " av " << av;
+    const double b = -ctx.limits.a_min_mps2;
+    for (int av = 1; av < c.num_avs; ++av) {  // the terminal set at the candidate's end
+      EXPECT_TRUE(CanStopBehind(p[av - 1], v[av - 1], p[av], v[av], ctx.delta_m, b, ctx.dt_s, 1e-6))
+          << "trial " << trial << " av " << av;
+      faster += v[av] > v[av - 1] + 0.1;
     }
     const Solved s2 = StepOnce(&mpc, next);
     EXPECT_TRUE(IsSuccess(s2.diag.status)) << "trial " << trial << ": " << s2.diag.message;
+    EXPECT_NE(s2.diag.status, SolveStatus::kSolvedRelaxed) << "trial " << trial << ": the next rows were out of reach";
     EXPECT_FALSE(s2.diag.fallback_used) << "trial " << trial;
     if (IsSuccess(s2.diag.status)) ++next_solved;
   }
   EXPECT_GE(solved, 10) << "too few random states solved to test anything";
   EXPECT_EQ(next_solved, solved);
+  EXPECT_GT(faster, 0) << "no follower ever ended the horizon faster than its leader";
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, RecursiveFeasibility,
-                         ::testing::Values(Case{2, 6}, Case{3, 6}, Case{2, 10}, Case{3, 20}),
+                         ::testing::Values(Case{2, 6}, Case{3, 6}, Case{2, 10}, Case{2, 20}, Case{3, 20}),
                          [](const auto& info) {
                            return "Na" + std::to_string(info.param.num_avs) + "N" +
                                   std::to_string(info.param.horizon);
                          });
+
+// D is the distance (9) covers while braking to a stop, and one braking step keeps
+// p + D(v): the invariance the argument rests on.
+TEST(TerminalSet, StoppingDistanceIsExactAndInvariantUnderBraking) {
+  const double T = 0.1, b = 4.0;
+  for (double v0 : {0.0, 0.2, 0.4, 0.41, 3.0, 12.345, 36.9}) {
+    double p = 0.0, v = v0;
+    while (v > 0.0) {
+      p += T * v;
+      v = std::max(0.0, v - b * T);
+    }
+    EXPECT_NEAR(StoppingDistanceM(v0, b, T), p, 1e-9) << v0;
+    if (v0 > 0.0) {
+      EXPECT_NEAR(T * v0 + StoppingDistanceM(std::max(0.0, v0 - b * T), b, T), p, 1e-9) << v0;
+    }
+    // Every piece is below D: the leader's linearisation is conservative.
+    for (int m = 0; m < 100; m += 7) {
+      const StoppingPiece s = StoppingPieceOf(m, b, T);
+      EXPECT_LE(s.slope_s * v0 + s.intercept_m, StoppingDistanceM(v0, b, T) + 1e-12) << v0 << " piece " << m;
+    }
+  }
+}
 
 // Without the terminal rows the property is false: the same search finds a state whose
 // shifted plan cannot be continued (the paper's MPC loses feasibility, 41 failed solves
