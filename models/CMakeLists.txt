@@ -19,7 +19,7 @@ target_sources(mixsim_models PRIVATE
   arx_gp/training.cc arx_gp/evaluation.cc
   closed_loop.cc
   idm/idm_driver.cc idm/idm_params_io.cc idm/model_file.cc idm/driver_type.cc idm/training.cc
-  idm/evaluation.cc
+  idm/evaluation.cc idm/population.cc idm/population_fit.cc
   gap_learned/correction.cc gap_learned/gap_learned_driver.cc gap_learned/model_file.cc
   gap_learned/driver_type.cc gap_learned/training.cc gap_learned/evaluation.cc)
 target_link_libraries(mixsim_models PRIVATE NLopt::nlopt yaml-cpp::yaml-cpp

@@ -89,6 +89,8 @@ mixsim_add_test(idm_model_file_test SOURCES models/idm/model_file_test.cc LIBS m
 mixsim_add_test(idm_training_test SOURCES models/idm/training_test.cc LIBS mixsim_models)
 mixsim_add_test(closed_loop_test SOURCES models/closed_loop_test.cc LIBS mixsim_models)
 mixsim_add_test(idm_driver_type_test SOURCES models/idm/driver_type_test.cc LIBS mixsim_models)
+mixsim_add_test(idm_population_test SOURCES models/idm/population_test.cc LIBS mixsim_models)
+mixsim_add_test(idm_population_fit_test SOURCES models/idm/population_fit_test.cc LIBS mixsim_models)
 # Driver type gap_learned (issue 10): one test per source of models/gap_learned/.
 foreach(t correction gap_learned_driver model_file training driver_type)
   mixsim_add_test(gap_learned_${t}_test SOURCES models/gap_learned/${t}_test.cc LIBS mixsim_models)

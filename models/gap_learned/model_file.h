@@ -1,6 +1,6 @@
-// The model file of driver type gap_learned (format mixsim-gap-learned-model, version 1):
-// the idm human model's sections (models/idm/model_file.h: vehicle, pooled, profiles,
-// stochastic, provenance) and a `correction` map: the RBF basis, the posterior weights
+// The model file of driver type gap_learned (format mixsim-gap-learned-model, version 2;
+// version 1 is still read): the idm human model's sections (models/idm/model_file.h:
+// vehicle, pooled, profiles, population, stochastic, provenance) and a `correction` map: the RBF basis, the posterior weights
 // and covariance, the label noise and how it was trained. Written by
 // `mixsim train --type gap_learned`; numbers are shortest round-trip text, so a reread
 // model drives bit for bit as the written one.
@@ -16,7 +16,7 @@
 namespace mixsim {
 
 inline constexpr std::string_view kGapLearnedModelFormat = "mixsim-gap-learned-model";
-inline constexpr int kGapLearnedModelVersion = 1;
+inline constexpr int kGapLearnedModelVersion = 2;  // 2: the idm sections of version 2 (population)
 
 // How the correction was fitted (models/gap_learned/training.h).
 struct CorrectionProvenance {

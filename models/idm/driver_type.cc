@@ -55,8 +55,9 @@ void ReadIdmModelKeys(ParamReader* r, std::shared_ptr<const HumanModel> model, I
   std::vector<std::string> choices = {"pooled", "sample"};
   for (const auto& [name, p] : c->model->profiles) choices.push_back(name);
   c->profile = r->Choice("profile", "pooled", choices);
-  if (c->profile == "sample" && c->model->profiles.empty()) {
-    r->Fail("profile", "the model file has no driver profiles to sample from; use pooled");
+  if (c->profile == "sample" && c->model->population.keys.empty()) {
+    r->Fail("profile", "the model file has no population of drivers to sample from; retrain it with "
+                       "mixsim train (format version 2), or use pooled or a driver's profile");
   }
   IdmDriverOptions& o = c->options;
   o.params = c->profile == "pooled" || c->profile == "sample" ? c->model->pooled : c->model->profiles.at(c->profile);
@@ -68,12 +69,11 @@ void ReadIdmModelKeys(ParamReader* r, std::shared_ptr<const HumanModel> model, I
 IdmDriverOptions IdmOptionsFor(const IdmDriverConfig& c, std::uint64_t seed) {
   IdmDriverOptions o = c.options;
   o.seed = seed;
-  if (c.profile == "sample" && c.model && !c.model->profiles.empty()) {
-    // A stream of its own, so the profile drawn does not shift the OU stream.
+  if (c.profile == "sample" && c.model && !c.model->population.keys.empty()) {
+    // A human drawn from the population, on a stream of its own so that the draw does
+    // not shift the OU stream; within the world's vehicle limits.
     std::mt19937_64 g(seed ^ 0x9e3779b97f4a7c15ULL);
-    auto it = c.model->profiles.begin();
-    std::advance(it, static_cast<long>(g() % c.model->profiles.size()));
-    o.params = it->second;
+    o.params = DrawIdmParams(c.model->population, c.model->pooled, o.limits, &g);
   }
   return o;
 }

@@ -1,5 +1,7 @@
 #include "models/idm/idm_params_io.h"
 
+#include <stdexcept>
+
 #include "common/format.h"
 
 namespace mixsim {
@@ -19,6 +21,30 @@ IdmParams ReadIdmParams(ParamReader* r, const IdmParams& defaults, bool required
   p.lag_s = get("lag_s", defaults.lag_s, true, "the actuation lag in s");
   p.departure_s = get("departure_s", defaults.departure_s, false, "the departure reaction time in s");
   return p;
+}
+
+double* IdmParamRef(IdmParams* p, std::string_view key) {
+  if (key == "v0_mps") return &p->v0_mps;
+  if (key == "time_gap_s") return &p->time_gap_s;
+  if (key == "s0_m") return &p->s0_m;
+  if (key == "a_max_mps2") return &p->a_max_mps2;
+  if (key == "b_comf_mps2") return &p->b_comf_mps2;
+  if (key == "reaction_s") return &p->reaction_s;
+  if (key == "lag_s") return &p->lag_s;
+  if (key == "departure_s") return &p->departure_s;
+  throw std::invalid_argument("unknown IDM key '" + std::string(key) + "'");
+}
+
+double IdmParamValue(const IdmParams& p, std::string_view key) {
+  IdmParams copy = p;
+  return *IdmParamRef(&copy, key);
+}
+
+bool IsIdmParamKey(std::string_view key) {
+  for (std::string_view k : kIdmParamKeys) {
+    if (k == key) return true;
+  }
+  return false;
 }
 
 std::string IdmParamsFlow(const IdmParams& p) {

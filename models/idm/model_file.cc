@@ -31,6 +31,83 @@ DriverAccelLimits ReadLimits(const Params& p) {
   return l;
 }
 
+std::string PopulationYaml(const IdmPopulation& pop) {
+  if (pop.keys.empty()) return "population: {}\n";
+  std::ostringstream o;
+  o << "population:\n  keys:\n";
+  for (const PopulationKey& k : pop.keys) {
+    o << "    " << k.key << ": {mean_log: " << FormatShortest(k.mean_log) << ", sd_log: " << FormatShortest(k.sd_log)
+      << ", mean_log_se: " << FormatShortest(k.mean_log_se) << ", min: " << FormatShortest(k.min)
+      << ", max: " << FormatShortest(k.max) << "}\n";
+  }
+  const PopulationFitInfo& f = pop.fit;
+  o << "  fit: {method: " << QuoteYaml(f.method) << ", prior_sd_log_mode: " << FormatShortest(f.prior_sd_log_mode)
+    << ", mean_log_prior_sd: " << FormatShortest(f.mean_log_prior_sd) << ", effective_samples: {";
+  bool first = true;
+  for (const auto& [driver, n] : f.effective_samples) {
+    o << (first ? "" : ", ") << driver << ": " << FormatShortest(n);
+    first = false;
+  }
+  o << "}}\n";
+  return o.str();
+}
+
+// population: {} (none) or {keys: {<IDM key>: {mean_log, sd_log, mean_log_se, min, max}}, fit: {...}}.
+IdmPopulation ReadPopulation(const YAML::Node& node, const YamlSource& src) {
+  IdmPopulation pop;
+  const Params top = MapToParams(node, "population", src);
+  if (top.entries.empty()) return pop;
+  ParamReader r(top);
+  r.Require("keys", "the population's keys, a map of IDM keys");
+  r.Require("fit", "how the population was fitted");
+  r.Use("keys");
+  r.Use("fit");
+  r.Finish();
+  const Params keys = MapToParams(node["keys"], "population.keys", src);
+  ParamReader kr(keys);
+  for (std::string_view name : kIdmParamKeys) {
+    if (!kr.Has(name)) continue;
+    kr.Use(name);
+    const std::string key(name);
+    const Params params = MapToParams(node["keys"][key], "population.keys." + key, src);
+    ParamReader pr(params);
+    pr.Require("mean_log", "the population mean of ln " + key);
+    pr.Require("sd_log", "the between-driver standard deviation of ln " + key);
+    pr.Require("mean_log_se", "the standard error of mean_log");
+    pr.Require("min", "the lower physical bound of " + key);
+    pr.Require("max", "the upper physical bound of " + key);
+    PopulationKey k;
+    k.key = key;
+    k.mean_log = pr.Double("mean_log", 0.0);
+    k.sd_log = pr.Double("sd_log", 0.0, 0.0);
+    k.mean_log_se = pr.Double("mean_log_se", 0.0, 0.0);
+    k.min = pr.PositiveDouble("min", 1.0);
+    k.max = pr.PositiveDouble("max", 1.0, k.min);
+    pr.Finish();
+    pop.keys.push_back(k);
+  }
+  kr.Finish();
+  if (pop.keys.empty()) {
+    throw ConfigError(MarkOf(node["keys"], "population.keys", src), "population.keys",
+                      "expected at least one IDM key, got none (write population: {} for no population)");
+  }
+  const Params fit = MapToParams(node["fit"], "population.fit", src);
+  ParamReader fr(fit);
+  for (const char* field : {"method", "prior_sd_log_mode", "mean_log_prior_sd", "effective_samples"}) {
+    fr.Require(field, "the population fit's " + std::string(field));
+  }
+  PopulationFitInfo& f = pop.fit;
+  f.method = fr.String("method", "");
+  f.prior_sd_log_mode = fr.Double("prior_sd_log_mode", 0.0, 0.0);
+  f.mean_log_prior_sd = fr.Double("mean_log_prior_sd", 0.0, 0.0);
+  fr.Use("effective_samples");
+  const Params ns = MapToParams(node["fit"]["effective_samples"], "population.fit.effective_samples", src);
+  ParamReader nr(ns);
+  for (const ParamEntry& e : ns.entries) f.effective_samples[e.key] = nr.Double(e.key, 0.0, 0.0);
+  fr.Finish();
+  return pop;
+}
+
 }  // namespace
 
 std::string DriverOfRunName(std::string_view file_name) {
@@ -59,6 +136,7 @@ std::string HumanModelSectionsYaml(const HumanModel& m) {
   o << "pooled: " << IdmParamsFlow(m.pooled) << "\n";
   o << "profiles:" << (m.profiles.empty() ? " {}" : "") << "\n";
   for (const auto& [name, params] : m.profiles) o << "  " << name << ": " << IdmParamsFlow(params) << "\n";
+  o << PopulationYaml(m.population);
   o << "stochastic: {ou_theta_s: " << FormatShortest(m.ou.theta_s)
     << ", ou_sigma_mps2: " << FormatShortest(m.ou.sigma_mps2) << "}\n";
   o << "provenance:\n";
@@ -68,6 +146,9 @@ std::string HumanModelSectionsYaml(const HumanModel& m) {
   o << "  pooled_loss: " << FormatShortest(p.pooled_loss) << "\n";
   o << "  profile_keys: [";
   for (std::size_t i = 0; i < p.profile_keys.size(); ++i) o << (i ? ", " : "") << p.profile_keys[i];
+  o << "]\n";
+  o << "  fixed_keys: [";
+  for (std::size_t i = 0; i < p.fixed_keys.size(); ++i) o << (i ? ", " : "") << p.fixed_keys[i];
   o << "]\n";
   o << "  coverage_target: " << FormatShortest(p.coverage_target) << "\n";
   o << "  train_coverage_2sigma: " << FormatShortest(p.train_coverage_2sigma) << "\n";
@@ -82,7 +163,8 @@ std::string HumanModelSectionsYaml(const HumanModel& m) {
 }
 
 HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source) {
-  return HumanModelFromYaml(yaml, source, HumanModelFileKind{kHumanModelFormat, kHumanModelVersion, {}}, nullptr);
+  const HumanModelFileKind kind{kHumanModelFormat, kHumanModelVersion, {}, kHumanModelOldestVersion};
+  return HumanModelFromYaml(yaml, source, kind, nullptr);
 }
 
 HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, const HumanModelFileKind& kind,
@@ -104,14 +186,21 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, 
   r.Require("format", "'" + format_name + "'");
   const std::string format = r.String("format", "");
   if (format != format_name) r.Fail("format", "expected '" + format_name + "', got '" + format + "'");
-  r.Require("version", std::to_string(kind.version));
+  const int span = kind.version - kind.oldest_version;
+  const std::string versions = std::to_string(kind.oldest_version) +
+                               (span == 0 ? "" : (span == 1 ? " or " : " to ") + std::to_string(kind.version));
+  r.Require("version", versions);
   const std::int64_t version = r.Int("version", 0, 0);
-  if (version != kind.version) {
-    r.Fail("version", "expected " + std::to_string(kind.version) + ", got " + std::to_string(version) +
-                          " (this build reads " + format_name + " version " + std::to_string(kind.version) + ")");
+  if (version < kind.oldest_version || version > kind.version) {
+    const std::string reads = span == 0 ? "version " + versions
+                              : "versions " + std::to_string(kind.oldest_version) + (span == 1 ? " and " : " to ") +
+                                    std::to_string(kind.version);
+    r.Fail("version", "expected " + versions + ", got " + std::to_string(version) + " (this build reads " +
+                          format_name + " " + reads + ")");
   }
   HumanModel m;
   std::vector<std::string> sections = {"vehicle", "pooled", "profiles", "stochastic", "provenance"};
+  if (version >= 2) sections.insert(sections.begin() + 3, "population");
   sections.insert(sections.end(), kind.extra_sections.begin(), kind.extra_sections.end());
   for (const std::string& key : sections) {
     r.Require(key, "the '" + key + "' map");
@@ -138,6 +227,7 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, 
       pr.Finish();
     }
   }
+  if (version >= 2) m.population = ReadPopulation(root["population"], src);
   {
     const Params params = Child(root, "stochastic", "stochastic", src);
     ParamReader sr(params);
@@ -155,6 +245,7 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, 
                             "train_coverage_2sigma", "ensemble_members", "runs"}) {
       pr.Require(key, "the training's " + std::string(key));
     }
+    if (version >= 2) pr.Require("fixed_keys", "the training's fixed_keys");
     p.seed = static_cast<std::uint64_t>(pr.Int("seed", 42, 0));
     p.algorithm = pr.String("algorithm", "");
     p.loss = pr.String("loss", "");
@@ -169,6 +260,22 @@ HumanModel HumanModelFromYaml(std::string_view yaml, const std::string& source, 
                         "expected a list of key names");
     }
     for (const YAML::Node& k : keys) p.profile_keys.push_back(k.Scalar());
+    if (version >= 2) {
+      pr.Use("fixed_keys");
+      const YAML::Node fixed = root["provenance"]["fixed_keys"];
+      if (!fixed.IsSequence()) {
+        throw ConfigError(MarkOf(fixed, "provenance.fixed_keys", src), "provenance.fixed_keys",
+                          "expected a list of key names");
+      }
+      for (std::size_t i = 0; i < fixed.size(); ++i) {
+        const std::string path = "provenance.fixed_keys[" + std::to_string(i) + "]";
+        if (!fixed[i].IsScalar() || !IsIdmParamKey(fixed[i].Scalar())) {
+          throw ConfigError(MarkOf(fixed[i], path, src), path,
+                            "expected an IDM key, got '" + (fixed[i].IsScalar() ? fixed[i].Scalar() : "") + "'");
+        }
+        p.fixed_keys.push_back(fixed[i].Scalar());
+      }
+    }
     pr.Use("runs");
     const YAML::Node runs = root["provenance"]["runs"];
     if (!runs.IsSequence()) {

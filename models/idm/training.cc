@@ -19,13 +19,8 @@ namespace {
 constexpr int kDim = 8;
 constexpr std::array<const char*, kDim> kNames = {"v0_mps", "time_gap_s", "s0_m", "a_max_mps2",
                                                   "b_comf_mps2", "reaction_s", "lag_s", "departure_s"};
-constexpr std::array<double, kDim> kLo = {10.0, 0.1, 0.0, 0.2, 0.3, 0.0, 0.02, 0.0};
-constexpr std::array<double, kDim> kHi = {45.0, 3.0, 25.0, 4.0, 8.0, 1.5, 2.0, 3.0};
 constexpr std::array<double, kDim> kStart = {25.0, 1.2, 5.0, 1.0, 2.0, 0.5, 0.3, 1.0};
 
-std::array<double, kDim> ToVector(const IdmParams& p) {
-  return {p.v0_mps, p.time_gap_s, p.s0_m, p.a_max_mps2, p.b_comf_mps2, p.reaction_s, p.lag_s, p.departure_s};
-}
 IdmParams FromVector(const std::array<double, kDim>& x) {
   return IdmParams{x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]};
 }
@@ -34,7 +29,7 @@ int IndexOf(const std::string& key) {
   for (int i = 0; i < kDim; ++i) {
     if (key == kNames[static_cast<std::size_t>(i)]) return i;
   }
-  throw std::invalid_argument("TrainIdmModel: unknown profile key '" + key + "'");
+  throw std::invalid_argument("TrainIdmModel: unknown IDM key '" + key + "'");
 }
 
 struct Problem {
@@ -43,7 +38,6 @@ struct Problem {
   std::array<double, kDim> base;
   std::vector<int> free;
   int evaluations = 0;
-  double ridge = 0.0;  // penalty towards `base` on the free coordinates, scaled by their bound width
 };
 
 double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
@@ -51,12 +45,7 @@ double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, vo
   std::array<double, kDim> full = pb->base;
   for (std::size_t i = 0; i < pb->free.size(); ++i) full[static_cast<std::size_t>(pb->free[i])] = x[i];
   ++pb->evaluations;
-  double l = IdmClosedLoopLoss(FromVector(full), *pb->runs, *pb->options);
-  for (std::size_t i = 0; pb->ridge > 0.0 && i < pb->free.size(); ++i) {
-    const auto j = static_cast<std::size_t>(pb->free[i]);
-    const double d = (x[i] - pb->base[j]) / (kHi[j] - kLo[j]);
-    l += pb->ridge * d * d;
-  }
+  const double l = IdmClosedLoopLoss(FromVector(full), *pb->runs, *pb->options);
   return std::isfinite(l) ? l : 1e30;
 }
 
@@ -66,8 +55,7 @@ std::array<double, kDim> Fit(Problem* pb, double* loss) {
   std::vector<double> x(d), lo(d), hi(d);
   for (std::size_t i = 0; i < d; ++i) {
     const auto j = static_cast<std::size_t>(pb->free[i]);
-    lo[i] = kLo[j];
-    hi[i] = kHi[j];
+    IdmPhysicalBounds(kNames[j], &lo[i], &hi[i]);
     x[i] = std::clamp(pb->base[j], lo[i], hi[i]);
   }
   double f = 0.0;
@@ -173,8 +161,12 @@ HumanModel TrainIdmModel(const std::vector<HitlRun>& runs, const IdmTrainOptions
   HumanModel model;
   model.limits = o.limits;
 
-  Problem pooled{&runs, &o, kStart, {}};
-  for (int i = 0; i < kDim; ++i) pooled.free.push_back(i);
+  std::array<double, kDim> start = kStart;
+  for (const auto& [key, value] : o.fixed) start[static_cast<std::size_t>(IndexOf(key))] = value;
+  Problem pooled{&runs, &o, start, {}};
+  for (int i = 0; i < kDim; ++i) {
+    if (!o.fixed.count(kNames[static_cast<std::size_t>(i)])) pooled.free.push_back(i);
+  }
   double loss = 0.0;
   model.pooled = FromVector(Fit(&pooled, &loss));
   rep.pooled_loss = loss;
@@ -188,17 +180,17 @@ HumanModel TrainIdmModel(const std::vector<HitlRun>& runs, const IdmTrainOptions
     const std::string d = DriverOfRunName(r.name);
     if (!d.empty()) by_driver[d].push_back(r);
   }
-  std::vector<int> keys;
-  for (const std::string& k : o.profile_keys) keys.push_back(IndexOf(k));
-  if (!keys.empty()) {
-    for (const auto& [driver, driver_runs] : by_driver) {
-      Problem pb{&driver_runs, &o, ToVector(model.pooled), keys};
-      pb.ridge = o.profile_ridge;
-      double l = 0.0;
-      model.profiles[driver] = FromVector(Fit(&pb, &l));
-      rep.evaluations += pb.evaluations;
-      rep.log.push_back(Line("driver " + driver + " (" + std::to_string(driver_runs.size()) + " runs)",
-                             model.profiles[driver], l));
+  if (!o.population.keys.empty() && !by_driver.empty()) {
+    for (const std::string& k : o.population.keys) {
+      if (o.fixed.count(k)) throw std::invalid_argument("TrainIdmModel: population key '" + k + "' is also fixed");
+    }
+    PopulationFitResult pop = FitIdmPopulation(by_driver, model.pooled, o);
+    model.population = std::move(pop.population);
+    model.profiles = std::move(pop.profiles);
+    rep.log.insert(rep.log.end(), pop.log.begin(), pop.log.end());
+    for (const auto& [driver, params] : model.profiles) {
+      rep.log.push_back(Line("driver " + driver + " (" + std::to_string(by_driver[driver].size()) + " runs)", params,
+                             IdmClosedLoopLoss(params, by_driver[driver], o)));
     }
   }
 
@@ -236,12 +228,9 @@ HumanModel TrainIdmModel(const std::vector<HitlRun>& runs, const IdmTrainOptions
                 ", xtol_rel 1e-7)";
   p.loss = "MSE_v/1.8^2 + " + FormatShortest(o.gap_weight) +
            " mean((20 ln(max(g_sim,1)/g_log))^2)/11.5^2 + 10 mean(max(0, 6 - g_sim)^2), closed loop";
-  if (o.profile_ridge > 0.0 && !o.profile_keys.empty()) {
-    p.loss += "; profiles: + " + FormatShortest(o.profile_ridge) +
-              " sum(((x - pooled) / (hi - lo))^2) over the profile keys, on the driver's runs";
-  }
   p.pooled_loss = rep.pooled_loss;
-  p.profile_keys = o.profile_keys;
+  for (const PopulationKey& k : model.population.keys) p.profile_keys.push_back(k.key);
+  for (const auto& [key, value] : o.fixed) p.fixed_keys.push_back(key);
   p.coverage_target = o.coverage_target;
   p.ensemble_members = o.protocol.members;
   for (const HitlRun& r : runs) {

@@ -5,20 +5,23 @@
 //       + 10 mean(max(0, 6 - g_sim)^2)
 // (the gap term on a log scale, about metres at a 20 m gap; a soft barrier before the
 // 5 m collision gap). NLopt GN_CRS2_LM (global, seeded) then LN_BOBYQA from its best.
-// Profiles: pooled on all runs; per driver (scenario<S>_driver<D>.csv), the
-// `profile_keys` refitted the same way on that driver's runs, the rest kept pooled,
-// with a ridge penalty towards the pooled values (`profile_ridge`).
+// Keys in `fixed` are held, not fitted (b_comf_mps2, lag_s: docs/hv_model.md says why).
+// Profiles and population: the hierarchical fit of models/idm/population_fit.h over the
+// drivers of the runs (scenario<S>_driver<D>.csv), the population keys varying between
+// drivers around the pooled fit's other keys; a driver's profile is its posterior mode.
 // Sample mode: for each OU theta, sigma is bisected so that the ensemble's ±2σ band
 // covers `coverage_target` of the training speeds; the theta with the narrowest band wins.
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "models/closed_loop.h"
 #include "models/hitl_data.h"
 #include "models/idm/model_file.h"
+#include "models/idm/population_fit.h"
 
 namespace mixsim {
 
@@ -27,12 +30,14 @@ struct IdmTrainOptions {
   double gap_weight = 0.5;
   int global_max_eval = 4000;  // times max(1, dimensions / 6)
   int local_max_eval = 3000;
-  // Refitted per driver: T, s0 and a (the leave-one-run-out best, docs/hv_model.md).
-  std::vector<std::string> profile_keys = {"time_gap_s", "s0_m", "a_max_mps2"};
-  // Shrinkage of a driver profile towards pooled: the profile fit minimises
-  // L + profile_ridge * sum_k ((x_k - pooled_k) / (hi_k - lo_k))^2 over the refitted keys
-  // (bounds below). 0 = the plain refit. Chosen by nested leave-one-run-out (docs/hv_model.md).
-  double profile_ridge = 2.0;
+  // Held at these values instead of fitted (docs/hv_model.md, "Keys at a bound"):
+  // b_comf_mps2: the loss is flat around its optimum (8.5 m/s^2, 1.3e-5 below the value
+  // at the vehicle's braking limit 8, where it is held); lag_s: below the logs' 0.1 s
+  // sample period the lag has no effect (the loss is the same to 1e-6 for 0.02-0.08 s),
+  // so it is held at the 0.064 s an earlier free fit reached.
+  std::map<std::string, double> fixed = {{"b_comf_mps2", 8.0}, {"lag_s", 0.064}};
+  // The hierarchical model of the drivers (empty keys: no profiles, no population).
+  PopulationFitOptions population;
   DriverAccelLimits limits;
   ClosedLoopOptions protocol;
   bool calibrate_ou = true;

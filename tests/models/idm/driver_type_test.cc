@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -37,16 +38,40 @@ TEST(IdmDriverType, ReadsTheShippedModelFileAndItsProfiles) {
   EXPECT_EQ(ErrorOf("{type: idm, lag_s: 0}"), "w.yaml:1:20: hv.driver.lag_s: expected a number > 0, got 0");
 }
 
-TEST(IdmDriverType, SampleProfileDrawsOnePerSeedDeterministically) {
+// `profile: sample` draws a continuous human per seed (models/idm/population_test.cc
+// checks the distribution), the same for the same seed.
+TEST(IdmDriverType, SampleProfileDrawsAHumanPerSeedDeterministically) {
   const DriverSpec d = Read("{type: idm, model: ../models/human_hitl.yaml, profile: sample, mode: sample}");
   const auto& c = dynamic_cast<const IdmDriverConfig&>(*d.config);
   std::set<double> drawn;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const IdmDriverOptions a = IdmOptionsFor(c, seed), b = IdmOptionsFor(c, seed);
     EXPECT_EQ(a.params.time_gap_s, b.params.time_gap_s);
+    EXPECT_EQ(a.params.s0_m, b.params.s0_m);
+    EXPECT_EQ(a.params.v0_mps, c.model->pooled.v0_mps);  // a key that does not vary
     drawn.insert(a.params.time_gap_s);
   }
-  EXPECT_EQ(drawn.size(), 3u);
+  EXPECT_EQ(drawn.size(), 30u);
+}
+
+// A file without a population (version 1) still gives its pooled and driver profiles,
+// but not `sample`.
+TEST(IdmDriverType, SampleNeedsAPopulation) {
+  HumanModel m = ReadHumanModel(std::string(MIXSIM_SOURCE_DIR) + "/models/human_hitl.yaml");
+  m.population = IdmPopulation{};
+  m.provenance.fixed_keys.clear();
+  std::string v1 = HumanModelToYaml(m);
+  v1.replace(v1.find("version: 2"), 10, "version: 1");
+  v1.erase(v1.find("population: {}\n"), 15);
+  v1.erase(v1.find("  fixed_keys: []\n"), 17);
+  const std::string path = ::testing::TempDir() + "/human_v1.yaml";
+  std::ofstream(path) << v1;
+  const DriverSpec d = Read("{type: idm, model: " + path + ", profile: ZH}");
+  EXPECT_EQ(dynamic_cast<const IdmDriverConfig&>(*d.config).options.params.time_gap_s, m.profiles.at("ZH").time_gap_s);
+  EXPECT_EQ(ErrorOf("{type: idm, model: " + path + ", profile: sample}"),
+            "w.yaml:1:" + std::to_string(31 + path.size()) +
+                ": hv.driver.profile: the model file has no population of drivers to sample from; retrain it with "
+                "mixsim train (format version 2), or use pooled or a driver's profile");
 }
 
 // Every sampled human (100 seeds, profile and OU drawn) stays within the vehicle's limits

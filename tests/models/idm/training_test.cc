@@ -27,32 +27,16 @@ TEST(IdmTraining, IsDeterministicPerSeedAndFitsItsOwnKind) {
   EXPECT_EQ(a.profiles.size(), 2u);
   EXPECT_EQ(a.provenance.runs.at(1).driver, "BB");
   // The fit gets close to the truth's loss (0) from the start's.
-  const double start = IdmClosedLoopLoss(IdmParams{25.0, 1.2, 5.0, 1.0, 2.0, 0.5, 0.3, 1.0}, runs, SmallOptions(3));
+  const double start = IdmClosedLoopLoss(IdmParams{25.0, 1.2, 5.0, 1.0, 8.0, 0.5, 0.064, 1.0}, runs, SmallOptions(3));
   EXPECT_LT(a.provenance.pooled_loss, 0.1 * start);
   EXPECT_GT(a.ou.sigma_mps2, 0.0);
-}
-
-// The ridge pulls a driver's refitted keys towards pooled: a strong one keeps the
-// profile at pooled, none lets the driver's own time gap through.
-TEST(IdmTraining, ProfileRidgeShrinksTowardsPooled) {
-  IdmParams slow, fast;
-  slow.time_gap_s = 2.0;
-  fast.time_gap_s = 0.8;
-  const std::vector<HitlRun> runs = {SyntheticRun(slow, "scenario1_driverAA.csv", 12.0),
-                                     SyntheticRun(fast, "scenario2_driverBB.csv", 15.0)};
-  IdmTrainOptions o = SmallOptions(5);
-  o.calibrate_ou = false;
-  o.profile_keys = {"time_gap_s"};
-  auto spread = [&](double ridge) {
-    o.profile_ridge = ridge;
-    const HumanModel m = TrainIdmModel(runs, o);
-    return std::abs(m.profiles.at("AA").time_gap_s - m.pooled.time_gap_s) +
-           std::abs(m.profiles.at("BB").time_gap_s - m.pooled.time_gap_s);
-  };
-  const double free_fit = spread(0.0), shrunk = spread(2.0), pinned = spread(1e6);
-  EXPECT_GT(free_fit, 0.5);
-  EXPECT_LT(shrunk, free_fit);
-  EXPECT_LT(pinned, 1e-3);
+  // The held keys are not fitted; the population varies the default keys.
+  EXPECT_EQ(a.pooled.b_comf_mps2, 8.0);
+  EXPECT_EQ(a.pooled.lag_s, 0.064);
+  EXPECT_EQ(a.provenance.fixed_keys, (std::vector<std::string>{"b_comf_mps2", "lag_s"}));
+  ASSERT_EQ(a.population.keys.size(), 3u);
+  EXPECT_EQ(a.provenance.profile_keys, (std::vector<std::string>{"time_gap_s", "s0_m", "a_max_mps2"}));
+  EXPECT_EQ(a.profiles.at("AA").b_comf_mps2, 8.0);
 }
 
 }  // namespace
