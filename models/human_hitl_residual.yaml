@@ -5,13 +5,13 @@
 format: mixsim-residual-gp
 version: 1
 prior: {model: "human_hitl.yaml", profile: "pooled"}
-kernel: {gap_length_m: 8.719278428824891, speed_length_mps: 5.74406925007278, rel_speed_length_mps: 5.4464167836694255, signal_std_mps2: 2.6189372762566796}
-eta: {std_mps2: 1.8378425593992684, theta_s: 0.5102558484600939}
-white_std_mps2: 0.04714012480051416
-inducing_grid: {gap_m: [5, 15, 30, 60], v_mps: [0, 10, 20, 30], rel_speed_mps: [-3, 0, 3]}
+kernel: {gap_length_m: 8.749113936817018, speed_length_mps: 5.745162567651872, rel_speed_length_mps: 5.464553927112548, signal_std_mps2: 2.6222450726103075}
+eta: {std_mps2: 1.8384911696080921, theta_s: 0.510061468798203}
+white_std_mps2: 0.045645510479604495
+inducing_grid: {gap_m: [5, 10, 18, 30, 50], v_mps: [0, 6, 12, 18, 25, 33], rel_speed_mps: [-2.5, 2.5]}
 provenance:
   runs: ["scenario1_driverYN.csv", "scenario1_driverZH.csv", "scenario2_driverRZ.csv", "scenario2_driverZH.csv", "scenario3_driverRZ.csv", "scenario3_driverZH.csv"]
   samples: 1617
   subsample: 5
-  neg_log_likelihood: 3295.353862302732
+  neg_log_likelihood: 3295.3528661713653
   algorithm: "exact GP per run, NLopt LN_BOBYQA on the log hyperparameters from 3 starts, maxeval 600 each"

@@ -150,13 +150,14 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [rate](const RunMetrics& m) { return rate(m.cc_attainable_satisfied, m.cc_attainable); };
   add(d);
 
-  for (const auto& [key, field] : std::vector<std::pair<const char*, std::int64_t RunMetrics::*>>{
+  for (const auto& entry : std::vector<std::pair<const char*, std::int64_t RunMetrics::*>>{
            {"cc_steps", &RunMetrics::cc_steps},
            {"cc_satisfied_steps", &RunMetrics::cc_satisfied},
            {"cc_attainable_steps", &RunMetrics::cc_attainable},
            {"cc_attainable_satisfied_steps", &RunMetrics::cc_attainable_satisfied}}) {
     d = {};
-    d.key = key, d.label = key, d.integer = true, d.in_table = false;
+    const auto field = entry.second;
+    d.key = entry.first, d.label = entry.first, d.integer = true, d.in_table = false;
     d.values = [field](const RunMetrics& m) { return Count(m.*field); };
     add(d);
   }

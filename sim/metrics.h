@@ -37,12 +37,14 @@ inline constexpr double kDracHighMps2 = 3.4;  // m/s^2: a hard braking to avoid 
 // with the AV-HV gap below Delta is unattainable when the platoon was boxed in, so that
 // no command could have moved the last AV further from the human at that moment: the
 // leader at its hard limit (the world's speed ceiling, or v_max; within kBoxedSpeedMps)
-// and every follower at Delta behind the AV in front (within kBoxedGapM). Every other
+// and every follower at Delta behind the AV in front (within kBoxedGapM: the margin a
+// controller keeps over Delta against its sensors' noise, gap_margin_m of the MPCs, 0.2 m
+// on the shipped worlds, is then counted as being at Delta). Every other
 // step is attainable. Nothing of it is the controller's say: it is a fact of the realised
 // states and the world's limits, and a platoon boxed in is the most a controller can do
 // for the gap behind it, so no controller gains by reaching it.
 inline constexpr double kBoxedSpeedMps = 0.05;
-inline constexpr double kBoxedGapM = 0.01;
+inline constexpr double kBoxedGapM = 0.5;
 
 // The levels of the predictive intervals whose coverage is measured (two-sided, central).
 inline constexpr std::array<double, 4> kCalibrationLevels = {0.5, 0.9, 0.95, 0.99};

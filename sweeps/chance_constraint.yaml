@@ -1,7 +1,9 @@
 # Does GP-MPC deliver the probability its chance constraint promises, and what does it
-# cost? The emergency-braking and WLTP worlds against 200 sampled humans each (a driver
-# profile drawn per seed and the driver's Ornstein-Uhlenbeck variability: docs/hv_model.md),
-# nominal MPC against GP-MPC at p_def = 0.9, 0.95, 0.99. 1600 runs; the result is in
+# cost? The emergency-braking and WLTP worlds against 200 sampled humans each (a continuous
+# human drawn per seed from the IDM population fitted on the logs, with its
+# Ornstein-Uhlenbeck variability: docs/hv_model.md), nominal MPC against GP-MPC at
+# p_def = 0.9, 0.95, 0.99. Neither controller is told which human drives: both predict with
+# the pooled model, GP-MPC learns the human's residual online. 1600 runs; the result is in
 # docs/reproduction.md ("Chance constraint"). Run it with
 #   mixsim sweep plan sweeps/chance_constraint.yaml --out results/chance_constraint
 #   mixsim sweep run results/chance_constraint && mixsim sweep gather results/chance_constraint
@@ -19,4 +21,5 @@ controllers:
     axes:
       - {key: controller.extra_params.gp_mpc.p_def, values: [0.9, 0.95, 0.99]}
 metrics: [distance_m.av1, distance_m.hv, min_gap_av_hv_m, time_below_delta_av_hv_s, slack_integral_m_s,
-          collisions, solver_failures, fallback_steps, controller_time_s.mean]
+          cc_satisfaction, cc_satisfaction_attainable, max_drac_mps2.av2_hv, min_ttc_s.av2_hv,
+          min_time_headway_s.av2_hv, collisions, solver_failures, fallback_steps, controller_time_s.mean]

@@ -51,6 +51,8 @@ target_compile_definitions(cli_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TES
 configure_file(sim/plugins/not_elf.txt ${MIXSIM_TEST_PLUGIN_DIR}/mixsim_controller_not_elf.so COPYONLY)
 target_compile_definitions(plugin_loader_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${MIXSIM_TEST_PLUGIN_DIR}")
 mixsim_add_test(gp_test SOURCES models/gp_test.cc LIBS mixsim_models)
+# models/residual_gp/: what a controller learns online about the human it follows.
+mixsim_add_test(online_residual_test SOURCES models/residual_gp/online_residual_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_train_test SOURCES models/gp_train_test.cc LIBS mixsim_models)
 mixsim_add_test(hitl_data_test SOURCES models/hitl_data_test.cc LIBS mixsim_models)
 mixsim_add_test(arx_gp_model_test SOURCES models/arx_gp/arx_gp_model_test.cc LIBS mixsim_models)

@@ -42,11 +42,16 @@ controller:
     # never told which human drives; controllers/README.md, "Predicting the human").
     hv_prediction: model
     hv_model: ../models/human_hitl.yaml
+    # The platoon keeps a time-gap spacing (12 m + 0.6 s v) and 0.2 m over Delta against
+    # its sensors' noise (controllers/README.md, "Spacing").
+    spacing: time_gap
+    q_spacing: 5
+    gap_margin_m: 0.2
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95}   # learns the human it follows online (controllers/README.md)
+    gp_mpc: {p_def: 0.95, residual_model: ../models/human_hitl_residual.yaml}   # learns the human it follows online (controllers/README.md)
 
 plant: {type: kinematic}
 

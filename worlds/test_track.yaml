@@ -50,10 +50,11 @@ reference:
 controller:
   name: nominal_mpc
   params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10,
-           hv_prediction: model, hv_model: ../models/human_hitl.yaml}  # the MPC's own model of the human
+           hv_prediction: model, hv_model: ../models/human_hitl.yaml,
+           spacing: time_gap, q_spacing: 5, gap_margin_m: 0.2}  # the MPC's own model of the human
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95}
+    gp_mpc: {p_def: 0.95, residual_model: ../models/human_hitl_residual.yaml}
 
 plant:
   type: bullet

@@ -29,12 +29,13 @@ reference:
 controller:
   name: nominal_mpc
   params: {horizon_steps: 6, q_ref: 5, q_follow: 5, r_acc: 10,
-           hv_prediction: model, hv_model: ../models/human_hitl.yaml}  # the MPC's own model of the human
+           hv_prediction: model, hv_model: ../models/human_hitl.yaml,
+           spacing: time_gap, q_spacing: 5, gap_margin_m: 0.2}  # the MPC's own model of the human
   # Parameters for other controllers run on this world (`mixsim compare`, --set controller.name=...):
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95}   # learns the human it follows online (controllers/README.md)
+    gp_mpc: {p_def: 0.95, residual_model: ../models/human_hitl_residual.yaml}   # learns the human it follows online (controllers/README.md)
 
 plant: {type: kinematic}
 

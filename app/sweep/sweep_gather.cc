@@ -15,6 +15,7 @@
 #include "common/run_files.h"
 #include "render/sweep_plots.h"
 #include "sim/metric_list.h"
+#include "sim/metrics.h"
 #include "sim/output.h"
 
 namespace mixsim::sweep {
@@ -30,6 +31,11 @@ struct Row {
   std::string ended_by, error;
   double delta_m = NAN, p_def = NAN;
   std::vector<std::pair<std::string, double>> metrics;  // flattened metrics.json numbers
+  // metrics.json's hv_prediction_calibration (sim/metrics.h): levels, and per prediction
+  // step the checks and, per level, the predictions whose interval held the human.
+  std::vector<double> cal_levels;
+  std::vector<std::int64_t> cal_trials;
+  std::vector<std::vector<std::int64_t>> cal_covered;  // [level][step]
   double Metric(const std::string& key) const {
     for (const auto& [k, v] : metrics) {
       if (k == key) return v;
@@ -82,22 +88,79 @@ Json ProportionJson(const Proportion& p) {
   return {{"rate", p.rate}, {"ci95", {p.low, p.high}}, {"successes", p.successes}, {"trials", p.trials}};
 }
 
+// The value of the first metric key with this prefix and suffix: the last follower pair's
+// entry of a per-pair metric ("max_drac_mps2." + "_hv").
+double PairMetric(const Row& r, const std::string& key, const std::string& pair_suffix) {
+  for (const auto& [k, v] : r.metrics) {
+    if (k.rfind(key + ".", 0) == 0 && k.size() >= pair_suffix.size() &&
+        k.compare(k.size() - pair_suffix.size(), pair_suffix.size(), pair_suffix) == 0) {
+      return v;
+    }
+  }
+  return NAN;
+}
+
 // The safety figures of a group of complete runs.
 struct Safety {
-  Proportion collision, below_delta, steps_satisfied;
+  Proportion collision, below_delta, steps_satisfied, attainable_satisfied;
+  Proportion drac_high, ttc_low;  // runs whose last follower pair saw DRAC > 3.4 m/s^2, TTC < 1.5 s
   SampleStats per_run_satisfaction;
   double p_def = NAN;  // when every run of the group has the same
 };
 
+// Pooled coverage of the HV prediction's intervals, per level and prediction step.
+struct CalibrationSummary {
+  std::vector<double> levels;
+  std::vector<std::vector<Proportion>> coverage;  // [level][step]
+  bool empty() const { return levels.empty(); }
+};
+
+CalibrationSummary CalibrationOf(const std::vector<const Row*>& rows) {
+  CalibrationSummary c;
+  std::vector<std::int64_t> trials;
+  std::vector<std::vector<std::int64_t>> covered;
+  for (const Row* r : rows) {
+    if (r->cal_trials.empty()) continue;
+    if (c.levels.empty()) {
+      c.levels = r->cal_levels;
+      covered.assign(c.levels.size(), {});
+    }
+    if (r->cal_levels != c.levels) continue;  // another controller's levels: not pooled
+    trials.resize(std::max(trials.size(), r->cal_trials.size()), 0);
+    for (size_t i = 0; i < r->cal_trials.size(); ++i) trials[i] += r->cal_trials[i];
+    for (size_t l = 0; l < c.levels.size() && l < r->cal_covered.size(); ++l) {
+      covered[l].resize(trials.size(), 0);
+      for (size_t i = 0; i < r->cal_covered[l].size(); ++i) covered[l][i] += r->cal_covered[l][i];
+    }
+  }
+  for (size_t l = 0; l < c.levels.size(); ++l) {
+    covered[l].resize(trials.size(), 0);
+    c.coverage.emplace_back();
+    for (size_t i = 0; i < trials.size(); ++i) c.coverage[l].push_back(WilsonInterval(covered[l][i], trials[i]));
+  }
+  return c;
+}
+
 Safety SafetyOf(const std::vector<const Row*>& rows) {
   Safety s;
-  std::int64_t collided = 0, below = 0, steps = 0, satisfied = 0;
+  std::int64_t collided = 0, below = 0, steps = 0, satisfied = 0, attainable = 0, attained = 0;
+  std::int64_t drac = 0, ttc = 0, ssm_runs = 0;
   std::vector<double> per_run;
   bool same_p = true;
   for (size_t i = 0; i < rows.size(); ++i) {
     const Row& r = *rows[i];
     if (r.Metric("collisions") > 0) ++collided;
     if (r.Metric("min_gap_av_hv_m") < r.delta_m) ++below;
+    if (std::isfinite(r.Metric("cc_attainable_steps"))) {
+      attainable += static_cast<std::int64_t>(r.Metric("cc_attainable_steps"));
+      attained += static_cast<std::int64_t>(r.Metric("cc_attainable_satisfied_steps"));
+    }
+    const double d = PairMetric(r, "max_drac_mps2", "_hv"), ttc_min = PairMetric(r, "min_ttc_s", "_hv");
+    if (!std::isnan(d)) {
+      ++ssm_runs;
+      drac += d > kDracHighMps2;
+      ttc += ttc_min < kTtcLowS;
+    }
     const double n = r.Metric("steps"), t = r.Metric("time_below_delta_av_hv_s"), sim = r.Metric("sim_time_s");
     if (n > 0 && sim > 0 && std::isfinite(t)) {
       const auto below_steps = static_cast<std::int64_t>(std::llround(t / (sim / n)));
@@ -110,6 +173,9 @@ Safety SafetyOf(const std::vector<const Row*>& rows) {
   s.collision = WilsonInterval(collided, static_cast<std::int64_t>(rows.size()));
   s.below_delta = WilsonInterval(below, static_cast<std::int64_t>(rows.size()));
   s.steps_satisfied = WilsonInterval(satisfied, steps);
+  s.attainable_satisfied = WilsonInterval(attained, attainable);
+  s.drac_high = WilsonInterval(drac, ssm_runs);
+  s.ttc_low = WilsonInterval(ttc, ssm_runs);
   s.per_run_satisfaction = Describe(per_run);
   if (!rows.empty() && same_p) s.p_def = rows[0]->p_def;
   return s;
@@ -143,7 +209,22 @@ Json GroupJson(const Group& g, const std::vector<std::string>& metrics) {
   j["collision_rate"] = ProportionJson(s.collision);
   j["p_min_gap_av_hv_below_delta"] = ProportionJson(s.below_delta);
   j["step_satisfaction"] = {{"pooled", ProportionJson(s.steps_satisfied)},
-                            {"per_run", StatsJson(s.per_run_satisfaction)}};
+                            {"per_run", StatsJson(s.per_run_satisfaction)},
+                            {"attainable_pooled", ProportionJson(s.attainable_satisfied)}};
+  j["p_max_drac_behind_last_av_above_3_4"] = ProportionJson(s.drac_high);
+  j["p_min_ttc_behind_last_av_below_1_5"] = ProportionJson(s.ttc_low);
+  const CalibrationSummary cal = CalibrationOf(done);
+  if (!cal.empty()) {
+    Json c = Json::object();
+    c["levels"] = cal.levels;
+    c["coverage"] = Json::array();
+    for (const auto& per_step : cal.coverage) {
+      Json l = Json::array();
+      for (const Proportion& p : per_step) l.push_back(ProportionJson(p));
+      c["coverage"].push_back(l);
+    }
+    j["hv_prediction_calibration"] = c;
+  }
   j["metrics"] = Json::object();
   for (const std::string& m : metrics) {
     std::vector<double> v;
@@ -244,6 +325,18 @@ GatherResult Gather(const std::string& dir, bool plots) {
         row.ended_by = m.value(run_files::collision::kEndedBy, std::string());
         row.delta_m = man.value("delta_m", NAN);
         Flatten(m, "", &row.metrics);
+        if (const auto c = m.find("hv_prediction_calibration"); c != m.end() && c->is_object()) {
+          // Malformed entries are left out rather than guessed at.
+          try {
+            row.cal_levels = c->at("levels").get<std::vector<double>>();
+            row.cal_trials = c->at("trials").get<std::vector<std::int64_t>>();
+            row.cal_covered = c->at("covered").get<std::vector<std::vector<std::int64_t>>>();
+          } catch (const Json::exception&) {
+            row.cal_levels.clear();
+            row.cal_trials.clear();
+            row.cal_covered.clear();
+          }
+        }
         for (const auto& [k, v] : row.metrics) {
           if (std::find(metric_keys.begin(), metric_keys.end(), k) == metric_keys.end()) metric_keys.push_back(k);
         }
@@ -335,16 +428,44 @@ GatherResult Gather(const std::string& dir, bool plots) {
           "interval treats steps as independent, which they are not: read the per-run mean beside it).\n\n";
     md << "## Safety\n\n| controller |";
     for (const std::string& a : plan.axes) md << " " << a << " |";
-    md << " runs | p_def | P(min AV–HV gap < Δ) | collision rate | steps with gap ≥ Δ (pooled) | per-run mean |\n|---|";
+    md << " runs | p_def | P(min AV–HV gap < Δ) | collision rate | steps with gap ≥ Δ (pooled) | per-run mean | "
+          "attainable steps with gap ≥ Δ | P(max DRAC > 3.4 m/s²) | P(min TTC < 1.5 s) |\n|---|";
     for (size_t a = 0; a < plan.axes.size(); ++a) md << "---|";
-    md << "---:|---:|---|---|---|---|\n";
+    md << "---:|---:|---|---|---|---|---|---|---|\n";
     for (const Group& g : cells) {
       const std::vector<const Row*> done = g.Complete();
       const Safety s = SafetyOf(done);
       md << RowHead(g, plan.axes);
       md << " " << done.size() << "/" << g.rows.size() << " | " << (std::isfinite(s.p_def) ? FormatShortest(s.p_def) : "–")
          << " | " << Interval(s.below_delta, 3) << " | " << Interval(s.collision, 3) << " | "
-         << Interval(s.steps_satisfied, 4) << " | " << MeanCi(s.per_run_satisfaction) << " |\n";
+         << Interval(s.steps_satisfied, 4) << " | " << MeanCi(s.per_run_satisfaction) << " | "
+         << Interval(s.attainable_satisfied, 4) << " | " << Interval(s.drac_high, 3) << " | "
+         << Interval(s.ttc_low, 3) << " |\n";
+    }
+    // The calibration of the controllers' HV predictions, per prediction step.
+    bool any_calibration = false;
+    for (const Group& g : cells) any_calibration = any_calibration || !CalibrationOf(g.Complete()).empty();
+    if (any_calibration) {
+      md << "\n## Calibration of the HV prediction\n\nThe share of predictions of the human's position, i steps "
+            "ahead, that the controller's central interval of each level held (plan.csv's mean ± z σ against the "
+            "realised position), pooled over the runs; 95 % Wilson intervals.\n\n";
+      for (const Group& g : cells) {
+        const CalibrationSummary c = CalibrationOf(g.Complete());
+        if (c.empty()) continue;
+        md << "**" << g.label;
+        for (const auto& [k, x] : g.axes) md << " " << k << "=" << x;
+        md << "**\n\n| level |";
+        for (size_t i = 0; i < c.coverage[0].size(); ++i) md << " i = " << i + 1 << " |";
+        md << "\n|---|";
+        for (size_t i = 0; i < c.coverage[0].size(); ++i) md << "---|";
+        md << "\n";
+        for (size_t l = 0; l < c.levels.size(); ++l) {
+          md << "| " << FormatShortest(c.levels[l]) << " |";
+          for (const Proportion& p : c.coverage[l]) md << " " << Interval(p, 3) << " |";
+          md << "\n";
+        }
+        md << "\n";
+      }
     }
     md << "\n## Metrics (mean ± 95 % half-width)\n\n| controller |";
     for (const std::string& a : plan.axes) md << " " << a << " |";
@@ -453,6 +574,37 @@ GatherResult Gather(const std::string& dir, bool plots) {
           if (!f.series.empty()) figures.push_back(f);
         }
       }
+    }
+    // Reliability diagrams: per cell, the observed coverage of each level against the level,
+    // one series per prediction step, beside the diagonal a calibrated prediction follows.
+    for (size_t ci = 0; ci < cells.size(); ++ci) {
+      const CalibrationSummary c = CalibrationOf(cells[ci].Complete());
+      if (c.empty()) continue;
+      render::SweepFigure f;
+      f.file = "calibration_" + std::to_string(ci + 1) + ".png";
+      f.title = "HV prediction calibration: " + cells[ci].label;
+      for (const auto& [k, x] : cells[ci].axes) f.title += " " + k.substr(k.rfind('.') + 1) + "=" + x;
+      f.xlabel = "nominal level of the central interval";
+      f.ylabel = "share of outcomes inside";
+      render::SweepSeries ideal;
+      ideal.title = "calibrated";
+      ideal.x = c.levels;
+      ideal.y = c.levels;
+      f.series.push_back(ideal);
+      for (size_t i = 0; i < c.coverage[0].size(); ++i) {
+        render::SweepSeries s;
+        s.title = "i = " + std::to_string(i + 1);
+        for (size_t l = 0; l < c.levels.size(); ++l) {
+          const Proportion& p = c.coverage[l][i];
+          if (p.trials == 0) continue;
+          s.x.push_back(c.levels[l]);
+          s.y.push_back(p.rate);
+          s.y_low.push_back(p.low);
+          s.y_high.push_back(p.high);
+        }
+        if (!s.x.empty()) f.series.push_back(s);
+      }
+      figures.push_back(f);
     }
     render::WriteSweepFigures(figures, pdir.string());
   }

@@ -49,6 +49,7 @@ MpcConfig ReadMpcConfig(ParamReader* r, const ControllerContext& ctx) {
   c.q_follow = r->Double("q_follow", c.q_follow, 0.0);
   // R > 0 keeps the QP strictly convex, so the plan (and the warm start) is unique.
   c.r_acc = r->PositiveDouble("r_acc", c.r_acc);
+  c.r_acc_last = r->Double("r_acc_last", c.r_acc_last, 0.0);
   c.q_dv = r->Double("q_dv", c.q_dv, 0.0);
   c.q_da = r->Double("q_da", c.q_da, 0.0);
   c.slack_weight = r->PositiveDouble("slack_weight", c.slack_weight);

@@ -43,6 +43,9 @@ struct MpcConfig {
   double q_ref = 5.0;      // Q1 in (17a): leader speed vs reference
   double q_follow = 5.0;   // Q2 in (17a): speed difference to the AV in front
   double r_acc = 10.0;     // R in (17a): acceleration
+  // R of the last AV, which the human follows (0: r_acc): larger, it brakes more gently
+  // than the AVs in front and uses the room to them, so the human behind needs to brake less.
+  double r_acc_last = 0.0;
   double q_dv = 0.0;       // speed increments (v_{i+1} - v_i)^2
   double q_da = 0.0;       // acceleration increments (acc_i - acc_{i-1})^2
   // Cost per metre of AV-HV gap shortfall per step: an L1 exact penalty on the

@@ -177,17 +177,26 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   }
   // The braking terminal set is linearised, on the leader's side, at the speeds the
   // recursive-feasibility candidate (the last plan shifted, then braking) has at step N.
+  // The same candidate's positions are where a spacing policy assumes the AVs in front.
   const std::vector<double>* terminal = nullptr;
-  if (qp_.terminal_braking() && has_plan_) {
+  const std::vector<double>* assumed = nullptr;
+  if (has_plan_ && (qp_.terminal_braking() || cfg_.spacing != SpacingPolicy::kNone)) {
     const int n = cfg_.horizon_steps;
     const std::vector<double> a = ShiftedPlanThenBraking(ctx_, obs, plan_.accel_mps2, n, plan_age_ + 1);
     terminal_speeds_ = obs.av_v_mps;
+    assumed_p_m_.assign(static_cast<std::size_t>(ctx_.num_avs) * n, 0.0);
     for (int av = 0; av < ctx_.num_avs; ++av) {
-      for (int i = 0; i < n; ++i) terminal_speeds_[av] += ctx_.dt_s * a[av * n + i];
+      double p = obs.av_p_m[av];
+      for (int i = 0; i < n; ++i) {  // (9): p_{i+1} = p_i + T v_i, v_{i+1} = v_i + T acc_i
+        p += ctx_.dt_s * terminal_speeds_[av];
+        terminal_speeds_[av] += ctx_.dt_s * a[av * n + i];
+        assumed_p_m_[av * n + i] = p;
+      }
     }
-    terminal = &terminal_speeds_;
+    if (qp_.terminal_braking()) terminal = &terminal_speeds_;
+    assumed = &assumed_p_m_;
   }
-  const bool relaxed = qp_.Update(obs, hv, &full_data_, terminal);
+  const bool relaxed = qp_.Update(obs, hv, &full_data_, terminal, assumed);
   const QpData* data = &full_data_;
   if (condensed_) {
     condensed_->Update(full_data_, &condensed_data_);

@@ -90,6 +90,7 @@ class PlatoonMpc {
   QpResult result_;
   std::vector<double> x_full_;  // full-space point of the accepted solve
   std::vector<double> terminal_speeds_;  // where the braking terminal set is linearised
+  std::vector<double> assumed_p_m_;      // where the spacing terms assume the AVs in front
   MpcPlan plan_;
   bool has_plan_ = false;
   int plan_age_ = 0;

@@ -104,7 +104,9 @@ void PlatoonQp::Build() {
   };
   for (int av = 0; av < na_; ++av) {
     for (int i = 0; i < n_; ++i) {
-      h.emplace_back(accel_var(av, i), accel_var(av, i), 2 * cfg_.r_acc);
+      // The last AV is the one a human follows: its own weight makes it brake gently.
+      const double r = av == na_ - 1 && cfg_.r_acc_last > 0.0 ? cfg_.r_acc_last : cfg_.r_acc;
+      h.emplace_back(accel_var(av, i), accel_var(av, i), 2 * r);
       // acc_{n,-1} is the applied acceleration, a constant: its terms go to the gradient.
       if (i == 0) h.emplace_back(accel_var(av, 0), accel_var(av, 0), 2 * cfg_.q_da);
       else square_of_difference(accel_var(av, i), accel_var(av, i - 1), cfg_.q_da);
@@ -115,13 +117,16 @@ void PlatoonQp::Build() {
       // By (9a) this is q_dv T^2 acc^2; kept on speeds as configured.
       if (i == 1) h.emplace_back(vel(av, 1), vel(av, 1), 2 * cfg_.q_dv);
       else square_of_difference(vel(av, i), vel(av, i - 1), cfg_.q_dv);
-      // The spacing policy: q (p_{n-1} - p_n - h v_n - d0)^2, its d0 terms in the gradient.
+      // The spacing policy: q (p^_{n-1} - p_n - h v_n - d0)^2, one way: the AV in front
+      // enters at its assumed position p^ (a constant of Update()), so a follower keeps
+      // its spacing by its own motion and never drags the AVs ahead of it (with both
+      // positions free, the leader drifts ahead of its reference to make room).
       if (av > 0 && cfg_.spacing != SpacingPolicy::kNone) {
         const double hgap = cfg_.spacing == SpacingPolicy::kTimeGap ? cfg_.spacing_time_gap_s : 0.0;
-        const int x[3] = {pos(av - 1, i), pos(av, i), vel(av, i)};
-        const double e[3] = {1.0, -1.0, -hgap};
-        for (int r = 0; r < 3; ++r) {
-          for (int c = 0; c < 3; ++c) {
+        const int x[2] = {pos(av, i), vel(av, i)};
+        const double e[2] = {-1.0, -hgap};
+        for (int r = 0; r < 2; ++r) {
+          for (int c = 0; c < 2; ++c) {
             if (e[r] != 0.0 && e[c] != 0.0) h.emplace_back(x[r], x[c], 2 * cfg_.q_spacing * e[r] * e[c]);
           }
         }
@@ -243,7 +248,8 @@ void PlatoonQp::Build() {
 }
 
 bool PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d,
-                       const std::vector<double>* terminal_speeds) const {
+                       const std::vector<double>* terminal_speeds,
+                       const std::vector<double>* assumed_p_m) const {
   bool relaxed = false;
   const double T = ctx_.dt_s;
   const VehicleLimits& lim = ctx_.limits;
@@ -280,12 +286,15 @@ bool PlatoonQp::Update(const Observation& obs, const HvCorrection& hv, QpData* d
     }
     set_row(row_of(vel(av, 1)), obs.av_v_mps[av]);
     set_row(row_of(pos(av, 1)), obs.av_p_m[av] + T * obs.av_v_mps[av]);
-    if (av > 0 && cfg_.spacing != SpacingPolicy::kNone) {  // the d0 part of q (e'x - d0)^2
+    if (av > 0 && cfg_.spacing != SpacingPolicy::kNone) {  // the constant c of q (e'x + c)^2
       const double hgap = cfg_.spacing == SpacingPolicy::kTimeGap ? cfg_.spacing_time_gap_s : 0.0;
       for (int i = 1; i <= n_; ++i) {
-        d->gradient[pos(av - 1, i)] += -2 * cfg_.q_spacing * cfg_.spacing_gap_m;
-        d->gradient[pos(av, i)] += 2 * cfg_.q_spacing * cfg_.spacing_gap_m;
-        d->gradient[vel(av, i)] += 2 * cfg_.q_spacing * cfg_.spacing_gap_m * hgap;
+        // Without a plan, the AV in front holds its measured speed.
+        const double front = assumed_p_m ? (*assumed_p_m)[(av - 1) * n_ + i - 1]
+                                         : obs.av_p_m[av - 1] + i * T * obs.av_v_mps[av - 1];
+        const double c = front - cfg_.spacing_gap_m;
+        d->gradient[pos(av, i)] += -2 * cfg_.q_spacing * c;
+        d->gradient[vel(av, i)] += -2 * cfg_.q_spacing * c * hgap;
       }
     }
   }

@@ -52,9 +52,13 @@ class PlatoonQp {
   // each follower's terminal row is linearised, the AVs' speeds at step N of the
   // recursive-feasibility candidate (the previous plan shifted, then braking); null:
   // every AV braking from the measured state.
+  // `assumed_p_m` (N_a x N, av * N + i - 1; spacing policies): where each AV is assumed
+  // to be at steps 1..N, the candidate's positions, which its follower's spacing term
+  // keeps its distance to; null: every AV holding its measured speed.
   // Returns true when some AV-AV row had to be relaxed (ExtremeTrajectories()).
   bool Update(const Observation& obs, const HvCorrection& hv, QpData* data,
-              const std::vector<double>* terminal_speeds_mps = nullptr) const;
+              const std::vector<double>* terminal_speeds_mps = nullptr,
+              const std::vector<double>* assumed_p_m = nullptr) const;
   // Fills the states of x from its accelerations by (9), (17c), (17d): the
   // equality rows, solved forward. x must have structure().num_vars entries.
   void Rollout(const Observation& obs, const HvCorrection& hv, std::vector<double>* x) const;

@@ -27,9 +27,11 @@ struct ResidualGpTrainOptions {
   int subsample = 5;
   double car_length_m = 5.0;  // logged gap - this = the bumper-to-bumper gap (closed_loop.h)
   double lead_a_min_mps2 = -8.0, lead_a_max_mps2 = 4.0;
-  std::vector<double> grid_gap_m = {5.0, 15.0, 30.0, 60.0};
-  std::vector<double> grid_v_mps = {0.0, 10.0, 20.0, 30.0};
-  std::vector<double> grid_rel_speed_mps = {-3.0, 0.0, 3.0};
+  // The inducing grid: about one length scale apart over the gaps and speeds the worlds
+  // drive (60 inputs, within the online budget kMaxInducing).
+  std::vector<double> grid_gap_m = {5.0, 10.0, 18.0, 30.0, 50.0};
+  std::vector<double> grid_v_mps = {0.0, 6.0, 12.0, 18.0, 25.0, 33.0};
+  std::vector<double> grid_rel_speed_mps = {-2.5, 2.5};
   int max_evaluations = 600;  // per start
 };
 

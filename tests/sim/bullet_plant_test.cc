@@ -132,7 +132,9 @@ TEST(BulletPlant, RunsAreByteIdentical) {
 // The paper's controller on both plants, as simulation_test judges it alone: the ARX
 // human 200 m back, so the platoon is not pushed (with the learned human 12 m back the
 // MPC's closed loop with the human decides the run on either plant). The shipped
-// a_max = 4 m/s^2 is more than the MKZ gives above ~20 m/s, which costs ~1.1 % here.
+// a_max = 4 m/s^2 is more than the MKZ gives above ~20 m/s, which costs ~1.7 % here.
+// The platoon is compared, not the human: the ARX human, free 200 m back, reaches 40 m/s
+// on the kinematic plant where the Jeep cannot (its distance differs by ~4 %).
 TEST(BulletPlant, EmergencyBrakingTravelsLikeTheKinematicPlant) {
   const std::vector<std::string> common = {"hv.p0_m=-200", "hv.driver={type: arx}"};
   std::vector<std::string> kin = common, bul = common;
@@ -140,7 +142,7 @@ TEST(BulletPlant, EmergencyBrakingTravelsLikeTheKinematicPlant) {
   bul.push_back("plant.type=bullet");
   const RunResult k = RunWorld(EmergencyBraking(kin), kPlugins);
   const RunResult b = RunWorld(EmergencyBraking(bul), kPlugins);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 2; ++i) {
     EXPECT_NEAR(b.metrics.distance_m[i], k.metrics.distance_m[i], 0.02 * k.metrics.distance_m[i]) << "vehicle " << i;
   }
   EXPECT_EQ(b.metrics.collisions, 0);  // no chassis contacts

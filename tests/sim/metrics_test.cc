@@ -114,5 +114,84 @@ TEST(Metrics, ContactFlagsDecideCollisionsWhenPresent) {
   EXPECT_EQ(m.metrics().collisions, 1);  // one event, held over two states
 }
 
+// SUMO's surrogate safety measures on a constructed trajectory, by hand. dt = 0.5 s;
+// the HV (5 m long cars) closes on av2 at 4 m/s with a bumper gap of 6 m at t = 0
+// (TTC 1.5 s: not below 1.5; DRAC 16 / 12 = 1.33), 3 m at t = 0.5 (TTC 0.75 s, DRAC
+// 16 / 6 = 2.67), 1 m at t = 1 (TTC 0.25 s, DRAC 8: the last state, not a step);
+// time headway = bumper gap / follower speed: 6 / 14, 3 / 14.
+TEST(Metrics, SurrogateSafetyMeasuresByHand) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -31}, {10, 10, 14}, {0, 0, 0});
+  const SimState s1 = At(1, {5, -15, -23}, {10, 10, 14}, {0, 0, 0});
+  const SimState s2 = At(2, {10, -10, -16}, {10, 10, 14}, {0, 0, 0});
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnStep(s1, rec);
+  m.OnEnd(s2);
+  const RunMetrics& r = m.metrics();
+  EXPECT_DOUBLE_EQ(r.time_ttc_below_1_5_s[1], 0.5);  // only t = 0.5 (1.5 s is not below 1.5)
+  EXPECT_DOUBLE_EQ(r.time_ttc_below_3_s[1], 1.0);
+  EXPECT_DOUBLE_EQ(r.max_drac_mps2[1], 16.0 / 6.0);
+  EXPECT_DOUBLE_EQ(r.time_drac_above_3_4_s[1], 0.0);
+  EXPECT_DOUBLE_EQ(r.min_time_headway_s[1], 3.0 / 14.0);
+  // av1 - av2: never closing, 15 m bumper gap at 10 m/s.
+  EXPECT_DOUBLE_EQ(r.time_ttc_below_3_s[0], 0.0);
+  EXPECT_DOUBLE_EQ(r.max_drac_mps2[0], 0.0);
+  EXPECT_DOUBLE_EQ(r.min_time_headway_s[0], 1.5);
+}
+
+// The chance constraint over attainable steps: a step below Delta counts against the
+// controller unless the platoon was boxed in (the leader at its limit and av2 at Delta
+// behind it). Delta = 10 m, v_max = 37 m/s (the default), no ceiling: the leader at
+// 37 m/s is at its limit.
+TEST(Metrics, AStepBelowDeltaIsUnattainableOnlyWhenThePlatoonIsBoxedIn) {
+  std::string text = kWorld;
+  text.replace(text.find("  length_m: 5\n"), 13, "  length_m: 5\n  delta_m: 10\n");
+  const WorldSpec w = ParseWorld(text, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState free_ = At(0, {0, -15, -23}, {20, 20, 20}, {0, 0, 0});   // below, room ahead: attainable
+  const SimState boxed = At(1, {5, -5, -13}, {37, 37, 37}, {0, 0, 0});    // below, boxed in
+  const SimState above = At(2, {10, -2, -14}, {37, 37, 37}, {0, 0, 0});   // 12 m: satisfied
+  m.OnStart(w, free_);
+  StepRecord rec;
+  m.OnStep(free_, rec);
+  m.OnStep(boxed, rec);
+  m.OnStep(above, rec);
+  m.OnEnd(above);
+  const RunMetrics& r = m.metrics();
+  EXPECT_EQ(r.cc_steps, 3);
+  EXPECT_EQ(r.cc_satisfied, 1);
+  EXPECT_EQ(r.cc_attainable, 2);
+  EXPECT_EQ(r.cc_attainable_satisfied, 1);
+}
+
+// The calibration counts: a plan made at step k with mean and sigma is checked against
+// the states k + 1 .. k + N as they arrive.
+TEST(Metrics, CalibrationCountsEachPredictionAgainstTheRealisedState) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -40}, {10, 10, 10}, {0, 0, 0});
+  const SimState s1 = At(1, {5, -15, -35}, {10, 10, 10}, {0, 0, 0});
+  const SimState s2 = At(2, {10, -10, -30}, {10, 10, 10}, {0, 0, 0});
+  StepRecord rec;
+  rec.diagnostics.plan_steps = 2;
+  rec.diagnostics.plan_hv_p_m = {-35.5, -30.0};  // off by 0.5 m at step 1, exact at step 2
+  rec.diagnostics.plan_hv_std_m = {0.5, 1.0};    // 1 sigma at step 1: inside only at 90 % and above
+  m.OnStart(w, s0);
+  m.OnStep(s0, rec);
+  StepRecord none;
+  m.OnStep(s1, none);
+  m.OnEnd(s2);
+  const Calibration& c = m.metrics().calibration;
+  ASSERT_EQ(c.trials.size(), 2u);
+  EXPECT_EQ(c.trials[0], 1);
+  EXPECT_EQ(c.trials[1], 1);
+  EXPECT_EQ(c.covered[0][0], 0);  // 50 %: |e| = 1 sigma > 0.674 sigma
+  EXPECT_EQ(c.covered[1][0], 1);  // 90 %: 1.645 sigma
+  EXPECT_EQ(c.covered[0][1], 1);
+}
+
 }  // namespace
 }  // namespace mixsim

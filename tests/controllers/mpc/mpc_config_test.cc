@@ -67,7 +67,7 @@ TEST(NominalMpcParams, ExactErrorMessages) {
             "w.yaml:8:5: controller.params.horizon_steps: expected an integer in [1, 200], got 'six'");
   EXPECT_EQ(CreateError(MakeParams({{"horizon", {"6"}}})),
             "w.yaml:8:3: controller.params.horizon: unknown key; expected one of horizon_steps, q_ref, "
-            "q_follow, r_acc, q_dv, q_da, slack_weight, gap_margin_m, gap_from_step, slack_tolerance_m, "
+            "q_follow, r_acc, r_acc_last, q_dv, q_da, slack_weight, gap_margin_m, gap_from_step, slack_tolerance_m, "
             "terminal_safe_stop, terminal_set, spacing, spacing_gap_m, spacing_time_gap_s, q_spacing, "
             "hv_prediction, hv_model, hv_model_profile, tol, max_iter, warm_start, formulation, "
             "arx_c, arx_b, fallback_time_gap_s, fallback_brake_mps2, got 'horizon'");
