@@ -20,6 +20,9 @@ class TrainCli final : public CliCommand {
     cmd->add_option("--out", a_.out, "Model file to write (YAML)")->required();
     cmd->add_option("--inducing", a_.inducing, "FITC inducing points")->capture_default_str()
         ->check(CLI::Range(1, 10000));
+    cmd->add_option("--eta", a_.eta, "residual_gp: the unexplained acceleration's OU from the prior's closed-loop fit "
+                    "(prior) or learned with the GP (learned)")
+        ->capture_default_str()->check(CLI::IsMember({"prior", "learned"}));
     cmd->add_option("--subsample", a_.subsample, "Keep every n-th residual pair")
         ->capture_default_str()->check(CLI::Range(1, 1000));
     cmd->add_option("--restarts", a_.restarts, "Hyperparameter optimiser restarts")

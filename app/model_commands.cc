@@ -178,6 +178,7 @@ int TrainResidual(const TrainArgs& a, const std::vector<HitlRun>& runs) {
   const auto t0 = std::chrono::steady_clock::now();
   ResidualGpTrainOptions o;
   o.subsample = a.subsample;
+  o.eta_from_prior = a.eta == "prior";
   const ResidualGpModel model = TrainResidualGp(*prior, a.prior, a.prior_profile, runs, o, &log);
   for (const std::string& line : log) std::cout << line << "\n";
   WriteAtomically(a.out, ResidualGpModelToYaml(model), "model file");

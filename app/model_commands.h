@@ -13,6 +13,7 @@ struct TrainArgs {
   std::string out;
   int inducing = 20;
   int subsample = 5;
+  std::string eta = "prior";  // residual_gp: eta from the prior's OU, or learned
   int restarts = 5;
   std::uint64_t seed = 1;
   bool seed_given = false;  // idm's and gap_learned's default seed is 42 (docs/hv_model.md)

@@ -140,7 +140,7 @@ const std::vector<std::string>& TimingColumns() {
   return c;
 }
 const std::vector<std::string>& PlanColumns() {
-  static const std::vector<std::string> c = {"t_s", "vehicle", "steps_ahead", "p_m", "std_m"};
+  static const std::vector<std::string> c = {"t_s", "vehicle", "steps_ahead", "p_m", "std_m", "std_epistemic_m"};
   return c;
 }
 const std::vector<std::string>& TrackColumns() {

@@ -148,6 +148,32 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
     s.points = true;
     gaps.push_back(s);
   }
+  // The HV prediction's σ at the end of the horizon, and its epistemic part: what the
+  // controller has not yet learned about this human shrinks while it watches and grows
+  // back where the human goes where it was never watched.
+  std::vector<Series> sigmas;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    size_t horizon = 0;
+    bool has_std = false;
+    for (const auto& plan : logs[r].plans) {
+      if (plan.size() != n || plan[n - 1].std_m.empty()) continue;
+      horizon = std::max(horizon, plan[n - 1].std_m.size());
+      has_std = has_std || plan[n - 1].std_m.back() > 0;
+    }
+    if (!has_std) continue;
+    const std::string csv = fs::absolute(fs::path(dir) / runs[r] / rf::kPlanCsv).string();
+    const std::string at_n = "(strcol(2) eq " + GnuplotQuote(veh[n - 1]) + " && $3 == " + std::to_string(horizon) + ")";
+    const std::string suffix = " (" + std::to_string(horizon) + " steps ahead" + (compare ? ", " + runs[r] : "") + ")";
+    Series total = Column(csv, "", "σ, total" + suffix, "#c00000", static_cast<int>(r % 5) + 1);
+    total.using_expr = "1:(" + at_n + " ? $5 : NaN)";
+    Series epistemic = Column(csv, "", "σ, epistemic" + suffix, "#5a2ca0", static_cast<int>(r % 5) + 1);
+    epistemic.using_expr = "1:(" + at_n + " ? $6 : NaN)";
+    for (Series* x : {&total, &epistemic}) {
+      x->points = true;  // every other row of plan.csv is filtered out: points, not lines
+      x->lw = 1;
+      sigmas.push_back(*x);
+    }
+  }
   const std::string what = compare ? name + ": controllers compared" : name + (logs.front().controller.empty() ? "" : ", " + logs.front().controller);
   std::vector<std::string> files;
   std::string script = GnuplotHeader(o.width_px, o.height_px);
@@ -160,6 +186,7 @@ std::vector<std::string> WritePlots(const std::string& dir, const std::string& o
   add("positions.png", "Positions", "position [m]", positions, 0);
   add("gaps.png", "Inter-vehicle gaps", "gap [m]", gaps, delta);
   add("accelerations.png", "AV accelerations", "acceleration [m/s²]", accs, 0);
+  if (!sigmas.empty()) add("hv_prediction_sigma.png", "HV position prediction σ", "σ [m]", sigmas, 0);
   // The paper's gap figures are about the last metres above Δ, invisible at full scale.
   if (delta > 0) {
     add("gaps_near_delta.png", "Gaps near Δ", "gap [m]", gaps, delta,

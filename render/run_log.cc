@@ -101,6 +101,7 @@ RunLog ParseRunLog(const std::map<std::string, std::string>& files, const std::s
       PlanTrack& tr = tracks[v - log.vehicles.begin()];
       tr.p_m.push_back(pl.Number(i, 3));
       tr.std_m.push_back(pl.Number(i, 4));
+      tr.epistemic_std_m.push_back(pl.Number(i, 5));
     }
   }
   if (const auto timing = files.find(rf::kTimingCsv); timing != files.end()) {

@@ -25,7 +25,7 @@ struct LogRow {
 
 // One vehicle's plan from one control step: positions 1..N steps ahead.
 struct PlanTrack {
-  std::vector<double> p_m, std_m;
+  std::vector<double> p_m, std_m, epistemic_std_m;
 };
 
 struct RunLog {

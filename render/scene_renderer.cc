@@ -270,6 +270,12 @@ const std::vector<std::uint8_t>& SceneRenderer::Render(const FrameState& f) {
           const float s2 = static_cast<float>(2.0 * tr.std_m[i]);
           road->Patch(&translucent, p, -s2, s2, 0.1f, y - 1.6f, y + 1.6f, 0.02f + 0.001f * i,
                       {1.0f, 0.55f, 0.1f, 0.2f});
+          // Its epistemic part (what the controller has not yet learned), in violet inside.
+          if (i < tr.epistemic_std_m.size() && tr.epistemic_std_m[i] > 0.0) {
+            const float e2 = static_cast<float>(2.0 * tr.epistemic_std_m[i]);
+            road->Patch(&translucent, p, -e2, e2, 0.1f, y - 0.8f, y + 0.8f, 0.025f + 0.001f * i,
+                        {0.45f, 0.25f, 0.75f, 0.3f});
+          }
           road->Patch(&translucent, p, -0.12f, 0.12f, 0.0f, y - 1.6f, y + 1.6f, 0.03f, {1.0f, 0.7f, 0.2f, 0.55f});
         } else {
           const Rgba c = v == 0 ? kLeaderColour : kAvColour;

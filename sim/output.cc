@@ -89,8 +89,10 @@ void TrajectoryLogger::OnStep(const SimState& before, const StepRecord& rec) {
       for (int i = 0; i < d.plan_steps; ++i) {
         const double p = v < n ? d.plan_av_p_m[v * d.plan_steps + i] : d.plan_hv_p_m[i];
         const double sd = v < n || d.plan_hv_std_m.empty() ? 0.0 : d.plan_hv_std_m[i];
+        const double epistemic =
+            v < n || static_cast<int>(d.plan_hv_epistemic_std_m.size()) <= i ? 0.0 : d.plan_hv_epistemic_std_m[i];
         plan_ += FormatShortest(rec.t_s) + ',' + names[v] + ',' + std::to_string(i + 1) + ',' +
-                 FormatShortest(p) + ',' + FormatShortest(sd) + '\n';
+                 FormatShortest(p) + ',' + FormatShortest(sd) + ',' + FormatShortest(epistemic) + '\n';
       }
     }
   }

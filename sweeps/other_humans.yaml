@@ -2,7 +2,7 @@
 # ARX+GP human (a different model family, fitted to the same logs), each seed a draw
 # from its GP's predictive distribution, held to the Jeep's limits; 200 humans on the
 # emergency-braking world. The controllers still predict with the pooled IDM model
-# (GP-MPC learning the residual online). The result is in docs/reproduction.md.
+# (GP-MPC learning online what the human does unexplained). The result is in docs/reproduction.md.
 #   mixsim sweep plan sweeps/other_humans.yaml --out results/other_humans
 #   mixsim sweep run results/other_humans && mixsim sweep gather results/other_humans
 name: other_humans

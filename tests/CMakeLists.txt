@@ -53,6 +53,7 @@ target_compile_definitions(plugin_loader_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${
 mixsim_add_test(gp_test SOURCES models/gp_test.cc LIBS mixsim_models)
 # models/residual_gp/: what a controller learns online about the human it follows.
 mixsim_add_test(online_residual_test SOURCES models/residual_gp/online_residual_test.cc LIBS mixsim_models)
+mixsim_add_test(residual_model_test SOURCES models/residual_gp/residual_model_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_train_test SOURCES models/gp_train_test.cc LIBS mixsim_models)
 mixsim_add_test(hitl_data_test SOURCES models/hitl_data_test.cc LIBS mixsim_models)
 mixsim_add_test(arx_gp_model_test SOURCES models/arx_gp/arx_gp_model_test.cc LIBS mixsim_models)
@@ -63,6 +64,7 @@ mixsim_add_test(gp_mpc_test SOURCES controllers/gp_mpc/gp_mpc_test.cc LIBS mixsi
 mixsim_add_test(normal_quantile_test SOURCES common/normal_quantile_test.cc LIBS mixsim_common)
 mixsim_add_test(ipopt_qp_solver_test SOURCES controllers/mpc/ipopt_qp_solver_test.cc LIBS ${CMAKE_DL_LIBS})
 mixsim_add_test(comparison_test SOURCES sim/comparison_test.cc LIBS mixsim_sim LABELS closed_loop)
+mixsim_add_test(learning_test SOURCES sim/learning_test.cc LIBS mixsim_sim LABELS closed_loop)
 mixsim_add_test(drivetrain_test SOURCES sim/drivetrain_test.cc LIBS mixsim_sim)
 mixsim_add_test(bullet_plant_test SOURCES sim/bullet_plant_test.cc LIBS mixsim_sim)
 mixsim_add_test(track_test SOURCES sim/track_test.cc LIBS mixsim_sim)

@@ -51,7 +51,7 @@ controller:
   # merged over `params`; acc starts from its own defaults instead.
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95, residual_model: ../models/human_hitl_residual.yaml}   # learns the human it follows online (controllers/README.md)
+    gp_mpc: {p_def: 0.95}   # learns the human it follows online (controllers/README.md; residual_model: a GP too)
 
 plant: {type: kinematic}
 

@@ -54,7 +54,7 @@ controller:
            spacing: time_gap, q_spacing: 5, gap_margin_m: 0.2}  # the MPC's own model of the human
   extra_params:
     acc: {inherit_params: false}
-    gp_mpc: {p_def: 0.95, residual_model: ../models/human_hitl_residual.yaml}
+    gp_mpc: {p_def: 0.95}
 
 plant:
   type: bullet

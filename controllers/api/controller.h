@@ -117,6 +117,9 @@ struct Diagnostics {
   std::vector<double> plan_av_p_m;       // N_a * plan_steps
   std::vector<double> plan_hv_p_m;       // plan_steps (predicted HV position mean)
   std::vector<double> plan_hv_std_m;     // plan_steps (its standard deviation; 0 if none)
+  // plan_steps: the part of that standard deviation from what the controller does not yet
+  // know about this human (a learned model's epistemic part); empty if it has none.
+  std::vector<double> plan_hv_epistemic_std_m;
   std::string message;                   // a short human-readable note, when relevant
 };
 

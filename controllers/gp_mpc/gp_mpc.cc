@@ -97,10 +97,13 @@ std::unique_ptr<Controller> CreateGpMpc(const ControllerContext& ctx, const Para
                         ToString(mpc.hv_prediction) + " the MPC predicts with hv_model and learns residual_model");
       }
     }
-    if (r.Has("residual_model")) {
-      if (mpc.hv_prediction == HvPredictionKind::kOracle) {
-        r.Fail("residual_model", "not with hv_prediction: oracle (the oracle knows the human: nothing to learn)");
-      }
+    // The oracle knows the human's profile: it learns eta alone, and a residual_model the
+    // world names for its model mode is not read. `none`: eta alone in either mode.
+    if (r.Has("residual_model") &&
+        (mpc.hv_prediction == HvPredictionKind::kOracle || r.String("residual_model", "") == "none")) {
+      r.Use("residual_model");
+      mpc.residual = UnexplainedAccelerationOnly(*mpc.hv_model);
+    } else if (r.Has("residual_model")) {
       const std::string path = r.Path("residual_model", "");
       mpc.residual = std::make_shared<const ResidualGp>(ReadResidualGpModel(path).params);
     } else {

@@ -99,10 +99,10 @@ double HumanPredictor::ModelStep(double v, double lead_v, double gap, Memory* m,
   return a;
 }
 
-double HumanPredictor::Observe(const Observation& obs, double v_hv, ResidualInput* x) {
+double HumanPredictor::Observe(const Observation& obs, double p_hv, double v_hv, ResidualInput* x) {
   const int last = ctx_.num_avs - 1;
   const double lead_v = obs.av_v_mps[last];
-  const double gap = obs.av_p_m[last] - length_m_ - obs.hv_p_m;
+  const double gap = obs.av_p_m[last] - length_m_ - p_hv;
   if (!started_) {  // IdmDriver::Reset on the first perception
     observed_.leader_start_s = lead_v > kStartedMps ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     observed_.prev_lead_v_mps = lead_v;
@@ -266,6 +266,7 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
   const double white = learner->gp().params().white_std_mps2;
   jac_.resize(3 + m);
   pj_.resize(3 + m);
+  puu_.compute(P.bottomRightCorner(m, m));
   for (int i = 1; i <= n; ++i) {
     const double* g = &impulse_p_[static_cast<std::size_t>(i - 1) * n];
     // d p_i / d(p, v, eta, u) at t_k, through the residual's loadings.
@@ -279,10 +280,15 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
     }
     pj_.noalias() = P * j;
     double var = j.dot(pj_);
-    double epistemic = 0.0;
-    for (int q = 0; q < m; ++q) {
-      epistemic += j[OnlineResidual::kU + q] * P.row(OnlineResidual::kU + q).tail(m).dot(j.tail(m));
-    }
+    // The epistemic part is what knowing f would remove, Var(E[p_i | u]) by the law of
+    // total variance: with the state part s = (p, v, eta), E[p_i | u] has the slope
+    // g = j_u + P_uu^-1 P_us j_s, so Var = j_u' P_uu j_u + 2 j_u' w + w' P_uu^-1 w with
+    // w = P_us j_s. It is at most var (a Schur complement is >= 0; rounding is clamped).
+    // (j_u' P_uu j_u alone can exceed var: the posterior of f and eta is anticorrelated.)
+    const auto ju = j.tail(m);
+    const Eigen::VectorXd w = P.bottomLeftCorner(m, 3) * j.head(3);
+    double epistemic = ju.dot(P.bottomRightCorner(m, m) * ju) + 2.0 * ju.dot(w) + w.dot(puu_.solve(w));
+    epistemic = std::clamp(epistemic, 0.0, var);
     // eta's innovations after t_k, and the per-step FITC and white noise.
     for (int s = 0; s + 1 < n; ++s) {
       double r = 0.0;

@@ -24,6 +24,8 @@
 #include <memory>
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "controllers/api/controller.h"
 #include "models/idm/idm_driver.h"
 #include "models/residual_gp/online_residual.h"
@@ -50,10 +52,11 @@ class HumanPredictor {
   HumanPredictor(const ControllerContext& ctx, int horizon_steps, std::shared_ptr<const IdmHuman> human);
 
   void Reset();
-  // At t_k: the model's step on what the human perceives now (the measured gap to the last
-  // AV and that AV's speed) at its own speed v_hv_mps (the estimate). Returns the model's
-  // acceleration over [t_k, t_{k+1}); `x` gets the input it perceived (for the learner).
-  double Observe(const Observation& obs, double v_hv_mps, ResidualInput* x);
+  // At t_k: the model's step on what the human perceives now (its gap to the last AV and
+  // that AV's speed) at the human's estimated position p_hv_m and speed v_hv_mps (with a
+  // perfect sensor, the measurement). Returns the model's acceleration over [t_k, t_{k+1});
+  // `x` gets the input it perceived (for the learner).
+  double Observe(const Observation& obs, double p_hv_m, double v_hv_mps, ResidualInput* x);
   // From the human's position and speed at t_k (the estimate Observe() was given), along
   // the last AV's nominal accelerations (N values); `learner` null: no residual.
   void Predict(const Observation& obs, double p0_m, double v0_mps, const std::vector<double>& u_nominal_mps2,
@@ -107,6 +110,7 @@ class HumanPredictor {
   std::vector<double> impulse_p_;  // [i-1][l]: dp_i / dr_l
   std::vector<double> a_, da_, loadings_, lambda_, rho_pow_;
   Eigen::VectorXd jac_, pj_;
+  Eigen::LDLT<Eigen::MatrixXd> puu_;  // of the learner's P_uu, for the epistemic part
 };
 
 }  // namespace mixsim

@@ -86,9 +86,15 @@ MpcConfig ReadMpcConfig(ParamReader* r, const ControllerContext& ctx) {
     } catch (const std::out_of_range& e) {
       r->Fail("hv_model_profile", e.what());
     }
+  } else if (c.hv_prediction == HvPredictionKind::kOracle) {
+    // The oracle variant of a world whose controller predicts with its prior: the prior
+    // it names is replaced by the true human, so one key switches a world to its oracle.
+    for (const char* key : {"hv_model", "hv_model_profile"}) {
+      if (r->Has(key)) r->Use(key);
+    }
   } else {
     for (const char* key : {"hv_model", "hv_model_profile"}) {
-      if (r->Has(key)) r->Fail(key, "only with hv_prediction: model");
+      if (r->Has(key)) r->Fail(key, "only with hv_prediction: model or oracle");
     }
   }
   if (c.hv_prediction == HvPredictionKind::kOracle) {

@@ -126,7 +126,7 @@ void PlatoonMpc::Step(const Observation& obs, const HvCorrection& hv, Command* c
         v_hv = learner_->mean()[OnlineResidual::kV];
       }
       v_hv = std::max(0.0, v_hv);
-      a_model_prev_ = predictor_->Observe(obs, v_hv, &x_prev_);
+      a_model_prev_ = predictor_->Observe(obs, p_hv, v_hv, &x_prev_);
       observed_before_ = true;
     }
     if (!usable) {
@@ -247,6 +247,8 @@ void PlatoonMpc::StepUnchecked(const Observation& obs, const HvCorrection& hv, C
   diag->plan_hv_p_m = plan_.hv_p_mean_m;
   diag->plan_hv_std_m.resize(n);
   for (int i = 0; i < n; ++i) diag->plan_hv_std_m[i] = std::sqrt(plan_.hv_p_var_m2[i]);
+  diag->plan_hv_epistemic_std_m.clear();
+  for (const double var : plan_.hv_p_var_epistemic_m2) diag->plan_hv_epistemic_std_m.push_back(std::sqrt(var));
   diag->slack_max_m = *std::max_element(plan_.hv_gap_shortfall_m.begin(), plan_.hv_gap_shortfall_m.end());
   // A plan that could not keep the AV-HV gap is a compromise, not an optimum of (17).
   if (diag->slack_max_m > cfg_.slack_tolerance_m) diag->status = SolveStatus::kSolvedWithSlack;
@@ -335,6 +337,8 @@ void PlatoonMpc::AcceptSolution(const Observation& obs, const HvCorrection& hv) 
   for (int i = 0; i < n; ++i) p.hv_v_mps[i] = qp_.HvSpeedAt(x, obs, hv, i);
   for (int i = 1; i <= n; ++i) p.hv_p_mean_m[i - 1] = qp_.HvPositionAt(x, hv, i);
   p.hv_p_var_m2 = qp_.HvVariance(hv);
+  p.hv_p_var_epistemic_m2 = qp_.predicts_with_driver() ? hv.driver.p_var_epistemic_m2 : std::vector<double>{};
+  p.hv_p_var_epistemic_m2.resize(p.hv_p_var_epistemic_m2.empty() ? 0 : n, 0.0);
   p.hv_gap_shortfall_m.assign(n, 0.0);
   for (int i = qp_.gap_from(); i <= n; ++i) {
     // The slack the plan needs, from the rolled-out states rather than Ipopt's s_i,

@@ -27,6 +27,7 @@ struct MpcPlan {
   std::vector<double> hv_v_mps;     // v^H_i, i = 0..N-1 (i = 0 is the measurement)
   std::vector<double> hv_p_mean_m;  // mu_i of (17d), i = 1..N
   std::vector<double> hv_p_var_m2;  // Sigma_i of (17e), i = 1..N
+  std::vector<double> hv_p_var_epistemic_m2;  // its part from the learned residual f; empty: none
   std::vector<double> hv_gap_shortfall_m;  // slack of (17g), i = 1..N (0 where not imposed)
 };
 

@@ -73,6 +73,7 @@ std::string ResidualGpModelToYaml(const ResidualGpModel& m) {
   o << "  samples: " << q.samples << "\n";
   o << "  subsample: " << q.subsample << "\n";
   o << "  neg_log_likelihood: " << FormatShortest(q.neg_log_likelihood) << "\n";
+  if (q.label_noise_std_mps2 > 0.0) o << "  label_noise_std_mps2: " << FormatShortest(q.label_noise_std_mps2) << "\n";
   o << "  algorithm: " << QuoteYaml(q.algorithm) << "\n";
   return o.str();
 }
@@ -161,6 +162,7 @@ ResidualGpModel ResidualGpModelFromYaml(std::string_view yaml, const std::string
     m.provenance.samples = static_cast<int>(pr.Int("samples", 0, 0));
     m.provenance.subsample = static_cast<int>(pr.Int("subsample", 1, 1));
     m.provenance.neg_log_likelihood = pr.Double("neg_log_likelihood", 0.0);
+    m.provenance.label_noise_std_mps2 = pr.Double("label_noise_std_mps2", 0.0, 0.0);
     m.provenance.algorithm = pr.String("algorithm", "");
     pr.Finish();
   }

@@ -23,6 +23,9 @@ struct ResidualGpProvenance {
   int samples = 0;             // residual samples the likelihood saw (all runs)
   int subsample = 1;           // every how many control steps a sample was taken
   double neg_log_likelihood = 0.0;
+  // The white noise the likelihood fitted, m/s^2: with eta held at the prior, the logs'
+  // own noise of differentiated speeds (0: not recorded), not the human's.
+  double label_noise_std_mps2 = 0.0;
   std::string algorithm;
 };
 

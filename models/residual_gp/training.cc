@@ -141,6 +141,10 @@ ResidualGpModel TrainResidualGp(const IdmHuman& prior, const std::string& prior_
     lo[d] = std::log(kLo[d]);
     hi[d] = std::log(kHi[d]);
   }
+  if (o.eta_from_prior) {  // NLopt holds a variable whose bounds are equal
+    lo[4] = hi[4] = std::log(std::clamp(prior.ou.sigma_mps2, kLo[4], kHi[4]));
+    lo[5] = hi[5] = std::log(std::clamp(prior.ou.theta_s, kLo[5], kHi[5]));
+  }
   // Three starts: short, middle and long scales; the best optimum wins.
   const std::array<std::array<double, kDim>, 3> starts = {{{5.0, 3.0, 1.0, 0.3, 0.3, 1.0, 0.2},
                                                            {15.0, 10.0, 3.0, 0.5, 0.5, 3.0, 0.3},
@@ -150,7 +154,7 @@ ResidualGpModel TrainResidualGp(const IdmHuman& prior, const std::string& prior_
   double best_f = std::numeric_limits<double>::infinity();
   for (const auto& s : starts) {
     std::vector<double> x(kDim);
-    for (int d = 0; d < kDim; ++d) x[d] = std::log(s[d]);
+    for (int d = 0; d < kDim; ++d) x[d] = std::clamp(std::log(s[d]), lo[d], hi[d]);
     nlopt::opt opt(nlopt::LN_BOBYQA, kDim);
     opt.set_lower_bounds(lo);
     opt.set_upper_bounds(hi);
@@ -171,6 +175,10 @@ ResidualGpModel TrainResidualGp(const IdmHuman& prior, const std::string& prior_
   }
   ResidualGpModel m;
   m.params = FromLog(best);
+  if (o.eta_from_prior) {
+    m.provenance.label_noise_std_mps2 = m.params.white_std_mps2;
+    m.params.white_std_mps2 = o.online_white_std_mps2;
+  }
   m.grid_gap_m = o.grid_gap_m;
   m.grid_v_mps = o.grid_v_mps;
   m.grid_rel_speed_mps = o.grid_rel_speed_mps;
@@ -183,10 +191,12 @@ ResidualGpModel TrainResidualGp(const IdmHuman& prior, const std::string& prior_
   q.subsample = o.subsample;
   q.neg_log_likelihood = best_f;
   q.algorithm = "exact GP per run, NLopt LN_BOBYQA on the log hyperparameters from 3 starts, maxeval " +
-                std::to_string(o.max_evaluations) + " each";
+                std::to_string(o.max_evaluations) + " each" +
+                (o.eta_from_prior ? "; eta held at the prior's OU" : "");
   if (log) {
     for (int d = 0; d < kDim; ++d) {
       const double v = std::exp(best[d]);
+      if ((d == 4 || d == 5) && o.eta_from_prior) continue;
       if (v <= kLo[d] * 1.001 || v >= kHi[d] * 0.999) {
         log->push_back("warning: hyperparameter " + std::to_string(d) + " = " + FormatShortest(v) + " at its bound");
       }

@@ -25,6 +25,17 @@ namespace mixsim {
 
 struct ResidualGpTrainOptions {
   int subsample = 5;
+  // eta's sigma and theta held at the prior's OU (its stochastic part, fitted in closed
+  // loop on rollouts of the same logs) instead of learned here: one-step acceleration
+  // residuals, differentiated from logged speeds, confound eta's timescale with the logs'
+  // differentiation noise (learned here: theta = 0.51 s against 4 s in closed loop), and
+  // a fast eta makes the predictive distribution too wide a few steps ahead.
+  bool eta_from_prior = true;
+  // With eta from the prior, the white noise the likelihood fits is the logs' noise of
+  // differentiated speeds (1.45 m/s^2, where eta learned here took it as a fast OU): it is
+  // recorded in the provenance, and the model's white noise on the human's acceleration,
+  // which the filter adds every step, is this floor instead (as for eta alone, gp_mpc.h).
+  double online_white_std_mps2 = 0.01;
   double car_length_m = 5.0;  // logged gap - this = the bumper-to-bumper gap (closed_loop.h)
   double lead_a_min_mps2 = -8.0, lead_a_max_mps2 = 4.0;
   // The inducing grid: about one length scale apart over the gaps and speeds the worlds

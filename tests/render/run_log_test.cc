@@ -57,7 +57,7 @@ TEST(RunLog, MalformedCompanionFilesAreLocated) {
   EXPECT_EQ(ErrorOf({{"trajectory.csv", traj}, {"timing.csv", "t_s,controller_time_s\n0,x\n"}}),
             "timing.csv:2:3: controller_time_s: expected a finite number, got 'x'");
   EXPECT_EQ(ErrorOf({{"trajectory.csv", traj}, {"plan.csv", "t_s,vehicle,p_m\n"}}),
-            "plan.csv:1:1: expected the header 't_s,vehicle,steps_ahead,p_m,std_m', got 't_s,vehicle,p_m'");
+            "plan.csv:1:1: expected the header 't_s,vehicle,steps_ahead,p_m,std_m,std_epistemic_m', got 't_s,vehicle,p_m'");
   EXPECT_EQ(ErrorOf({{"trajectory.csv", traj}, {"manifest.json", "{\"world_name\": 1}"}}),
             "manifest.json: mixsim_version: missing key");
 }

@@ -1,7 +1,9 @@
 // `mixsim sweep` on the local backend, as a user runs it: plan, run, status, gather;
 // an interrupted sweep resumed without running a finished run twice; a failed run
-// reported by gather; bad sweep files (docs/sweeps.md).
+// reported by gather; bad sweep files (docs/sweeps.md); the calibration gather pools.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -191,6 +193,51 @@ TEST(SweepCli, BadSweepFilesAreLocatedAndWriteNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, (t / "nothing").string() + ": expected a sweep directory made by `mixsim sweep plan` (with "
                                               "plan.json), got no such directory\n");
+}
+
+}  // namespace
+}  // namespace mixsim::testing
+
+namespace mixsim::testing {
+namespace {
+
+// A small calibration sweep, as CI can afford it: GP-MPC as shipped behind 6 humans drawn
+// from the population for 60 s of emergency braking. Gather pools each run's
+// hv_prediction_calibration; the central 90 % and 95 % intervals of the HV position, i
+// steps ahead, must hold about that share of the realised positions (pooled over 2000+
+// correlated predictions per step: a loose band, which a variance off by a factor of 2
+// either way leaves), and a wider level never covers less.
+TEST(SweepCli, GatherPoolsTheCalibrationOfGpMpcsIntervals) {
+  const fs::path t = FreshTestDir("sweep_cli_");
+  WriteText(t / "s.yaml", "name: calibration\nworld: " + std::string(MIXSIM_SOURCE_DIR) +
+                              "/worlds/emergency_braking.yaml\n"
+                              "set: {duration_s: 60, hv.driver.profile: sample, hv.driver.mode: sample}\n"
+                              "seeds: {count: 6}\ncontrollers: [gp_mpc]\n");
+  const fs::path dir = t / "sw";
+  ASSERT_EQ(Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string()).code, 0);
+  Result r = Mixsim("sweep run " + dir.string() + " -j 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = Mixsim("sweep gather " + dir.string() + " --no-plots");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json sum = nlohmann::json::parse(ReadFile(dir / "summary" / "summary.json"));
+  const nlohmann::json& c = sum["controllers"][0]["hv_prediction_calibration"];
+  ASSERT_EQ(c["levels"], nlohmann::json({0.5, 0.9, 0.95, 0.99}));
+  ASSERT_EQ(c["coverage"].size(), 4u);
+  ASSERT_EQ(c["coverage"][1].size(), 6u);  // N = 6
+  for (int i = 1; i < 6; ++i) {  // steps 2..6
+    const double c90 = c["coverage"][1][i]["rate"].get<double>(), c95 = c["coverage"][2][i]["rate"].get<double>();
+    std::printf("step %d: 90 %% covers %.3f, 95 %% covers %.3f (%d predictions)\n", i + 1, c90, c95,
+                c["coverage"][1][i]["trials"].get<int>());
+    EXPECT_GT(c["coverage"][1][i]["trials"].get<int>(), 2000);
+    EXPECT_GT(c90, 0.85) << "step " << i + 1;
+    EXPECT_LT(c90, 0.96) << "step " << i + 1;
+    EXPECT_GT(c95, 0.90) << "step " << i + 1;
+    EXPECT_LT(c95, 0.99) << "step " << i + 1;
+    for (int l = 1; l < 4; ++l) {
+      EXPECT_GE(c["coverage"][l][i]["rate"].get<double>(), c["coverage"][l - 1][i]["rate"].get<double>());
+    }
+  }
+  EXPECT_NE(ReadFile(dir / "summary" / "summary.md").find("## Calibration of the HV prediction"), std::string::npos);
 }
 
 }  // namespace

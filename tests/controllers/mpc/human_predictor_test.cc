@@ -76,7 +76,7 @@ TEST(HumanPredictor, FollowsTheIdmDriverBitForBit) {
   HumanPredictor pred(Ctx(), n, h);
   ResidualInput x;
   for (int k = 0; k < steps; ++k) {
-    ASSERT_EQ(pred.Observe(l.obs[k], l.hv_v[k], &x), l.hv_a[k]) << "step " << k;
+    ASSERT_EQ(pred.Observe(l.obs[k], l.obs[k].hv_p_m, l.hv_v[k], &x), l.hv_a[k]) << "step " << k;
     if (k % 10 != 5) continue;
     std::vector<double> u(n);
     for (int j = 0; j < n; ++j) u[j] = LeaderAccel(k + j);
@@ -96,7 +96,7 @@ TEST(HumanPredictor, SensitivitiesMatchFiniteDifferences) {
   HumanPredictor pred(Ctx(), n, h);
   ResidualInput x;
   const int k = 40;  // the leader is braking
-  for (int s = 0; s <= k; ++s) pred.Observe(l.obs[s], l.hv_v[s], &x);
+  for (int s = 0; s <= k; ++s) pred.Observe(l.obs[s], l.obs[s].hv_p_m, l.hv_v[s], &x);
   std::vector<double> u(n);
   for (int j = 0; j < n; ++j) u[j] = LeaderAccel(k + j);
   HvPrediction base;
@@ -152,7 +152,8 @@ TEST(HumanPredictor, VarianceIsTheMonteCarloVarianceOfTheModel) {
     if (s > 0) learner.Advance(a_prev, x_prev);
     learner.Measure(l.hv_p[s], l.hv_v[s], 0.1, 0.05);
     if (s == k) before = pred;
-    a_prev = pred.Observe(l.obs[s], std::max(0.0, learner.mean()[OnlineResidual::kV]), &x);
+    a_prev = pred.Observe(l.obs[s], learner.mean()[OnlineResidual::kP],
+                          std::max(0.0, learner.mean()[OnlineResidual::kV]), &x);
     x_prev = x;
   }
   std::vector<double> u(n);
@@ -186,7 +187,7 @@ TEST(HumanPredictor, VarianceIsTheMonteCarloVarianceOfTheModel) {
         o.av_v_mps = {lead_v, lead_v};
         o.hv_p_m = p;
       }
-      const double a_model = copy.Observe(o, v, &xi);
+      const double a_model = copy.Observe(o, o.hv_p_m, v, &xi);
       const double lam = gp->Weights(xi, a.data());
       double r_i = eta + std::sqrt(lam + gp->params().white_std_mps2 * gp->params().white_std_mps2) *
                              StandardNormal(&rng);

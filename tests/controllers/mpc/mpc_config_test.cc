@@ -112,7 +112,7 @@ TEST(NominalMpcParams, HvPredictionMessages) {
   EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"model"}}, {"hv_model", {model}}, {"hv_model_profile", {"XY"}}})),
             "w.yaml:10:5: controller.params.hv_model_profile: expected one of pooled, RZ, YN, ZH, got 'XY'");
   EXPECT_EQ(CreateError(MakeParams({{"hv_model", {model}}})),
-            "w.yaml:8:5: controller.params.hv_model: only with hv_prediction: model");
+            "w.yaml:8:5: controller.params.hv_model: only with hv_prediction: model or oracle");
   EXPECT_EQ(CreateError(MakeParams({{"hv_prediction", {"oracle"}}})),
             "w.yaml:8:5: controller.params.hv_prediction: the host handed no oracle: mixsim hands the true human to a "
             "controller only for idm and gap_learned humans (hv.driver.type)");
