@@ -28,8 +28,7 @@ TEST(SweepCli, PlanRunGather) {
   EXPECT_EQ(plan["runs"][5]["overrides"], nlohmann::json({"duration_s=2", "hv.driver.mode=sample", "seed=2"}));
   EXPECT_EQ(plan["runs"][5]["controller"], "gp_mpc");
   EXPECT_EQ(plan["runs"][5]["p_def"], 0.95);
-  // The world, the driver model it names and gp_mpc's residual model.
-  EXPECT_EQ(plan["inputs"].size(), 3u);
+  EXPECT_EQ(plan["inputs"].size(), 2u);  // the world and the human model file it names
   // Planned once: a second plan into the same directory is refused.
   r = Mixsim("sweep plan " + (t / "s.yaml").string() + " --out " + dir.string());
   EXPECT_EQ(r.code, 2);
