@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
+
 namespace mixsim {
 namespace {
 
@@ -266,7 +268,8 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
   const double white = learner->gp().params().white_std_mps2;
   jac_.resize(3 + m);
   pj_.resize(3 + m);
-  puu_.compute(P.bottomRightCorner(m, m));
+  // A local (a default-constructed LDLT member leaves its status unset, which a copy reads).
+  const Eigen::LDLT<Eigen::MatrixXd> puu(P.bottomRightCorner(m, m));
   for (int i = 1; i <= n; ++i) {
     const double* g = &impulse_p_[static_cast<std::size_t>(i - 1) * n];
     // d p_i / d(p, v, eta, u) at t_k, through the residual's loadings.
@@ -287,7 +290,7 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
     // (j_u' P_uu j_u alone can exceed var: the posterior of f and eta is anticorrelated.)
     const auto ju = j.tail(m);
     const Eigen::VectorXd w = P.bottomLeftCorner(m, 3) * j.head(3);
-    double epistemic = ju.dot(P.bottomRightCorner(m, m) * ju) + 2.0 * ju.dot(w) + w.dot(puu_.solve(w));
+    double epistemic = ju.dot(P.bottomRightCorner(m, m) * ju) + 2.0 * ju.dot(w) + w.dot(puu.solve(w));
     epistemic = std::clamp(epistemic, 0.0, var);
     // eta's innovations after t_k, and the per-step FITC and white noise.
     for (int s = 0; s + 1 < n; ++s) {

@@ -24,8 +24,6 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "controllers/api/controller.h"
 #include "models/idm/idm_driver.h"
 #include "models/residual_gp/online_residual.h"
@@ -110,7 +108,6 @@ class HumanPredictor {
   std::vector<double> impulse_p_;  // [i-1][l]: dp_i / dr_l
   std::vector<double> a_, da_, loadings_, lambda_, rho_pow_;
   Eigen::VectorXd jac_, pj_;
-  Eigen::LDLT<Eigen::MatrixXd> puu_;  // of the learner's P_uu, for the epistemic part
 };
 
 }  // namespace mixsim
