@@ -19,6 +19,8 @@ inline constexpr double kMaxSpeedMps = 1000.0;                // a state faster 
 inline constexpr std::int64_t kMaxSweepRuns = 1'000'000;      // the runs of one sweep plan
 inline constexpr double kMaxSensorGapStdM = 10.0;             // sensing.gap_std_m
 inline constexpr double kMaxSensorSpeedStdMps = 10.0;         // sensing.speed_std_mps
+inline constexpr double kMaxV2vDelayS = 60.0;                  // v2v.delay_s and v2v.period_s
+inline constexpr double kMaxV2vLoss = 0.999;                   // v2v.loss (1 would be no channel)
 inline constexpr double kMaxSpacingM = 1000.0;                // controller.params.spacing_gap_m
 
 }  // namespace mixsim::limits

@@ -6,5 +6,6 @@ add_library(mixsim::controller_api ALIAS mixsim_controller_api)
 
 add_subdirectory(mpc)          # shared MPC core (static), used by nominal_mpc and gp_mpc
 add_subdirectory(acc)
+add_subdirectory(cacc)
 add_subdirectory(nominal_mpc)
 add_subdirectory(gp_mpc)

@@ -16,6 +16,7 @@ add_library(mixsim_sim STATIC
   kinematic_plant.cc
   collisions.cc
   simulation.cc
+  v2v_channel.cc
   metrics.cc
   metric_list.cc
   output.cc

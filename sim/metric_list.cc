@@ -131,6 +131,20 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return m.min_time_headway_s; };
   add(d);
 
+  // String stability (sim/metrics.h): the growth of a speed disturbance from one vehicle
+  // to the next; the string's worst pair is its summary.
+  d = {};
+  d.key = "speed_amplification_l2", d.label = "speed amplification (L2)", d.unit = "", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.decimals = 3, d.in_table = false, d.non_finite_text = "no disturbance";
+  d.values = [](const RunMetrics& m) { return m.speed_amplification_l2; };
+  add(d);
+
+  d = {};
+  d.key = "speed_amplification_linf", d.label = "speed amplification (L∞)", d.unit = "", d.shape = MetricShape::kPerPair;
+  d.summary = MetricSummary::kHighest, d.decimals = 3, d.in_table = false, d.non_finite_text = "no disturbance";
+  d.values = [](const RunMetrics& m) { return m.speed_amplification_linf; };
+  add(d);
+
   // The chance constraint (17g) as realised: the share of steps with the last AV-HV gap
   // >= Delta, over every step and over the attainable ones (sim/metrics.h), and the
   // counts they are made of (the sweeps pool them).

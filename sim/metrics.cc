@@ -48,6 +48,10 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   have_prev_a_ = false;
   p0_ = s.av_p_m;
   p0_.push_back(s.hv_p_m);
+  v0_ = s.av_v_mps;
+  v0_.push_back(s.hv_v_mps);
+  dv_sq_sum_.assign(v0_.size(), 0.0);
+  dv_abs_max_.assign(v0_.size(), 0.0);
   controller_times_.clear();
   steps_below_delta_ = 0;
   steps_av_hv_below_delta_ = 0;
@@ -175,6 +179,7 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   if (SampleRoad(before)) ++steps_off_road_;
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
+  SampleString(before);
   const std::vector<double> g = Gaps(before);
   const double below = world_->delta_m - kBelowDeltaMargin_m;
   if (*std::min_element(g.begin(), g.end()) < below) ++steps_below_delta_;
@@ -203,8 +208,18 @@ void MetricsCollector::SampleAcceleration(const SimState& s) {
   have_prev_a_ = true;
 }
 
+void MetricsCollector::SampleString(const SimState& s) {
+  for (std::size_t i = 0; i < v0_.size(); ++i) {
+    const double v = i < s.av_v_mps.size() ? s.av_v_mps[i] : s.hv_v_mps;
+    const double dv = v - v0_[i];
+    dv_sq_sum_[i] += dv * dv;
+    dv_abs_max_[i] = std::max(dv_abs_max_[i], std::abs(dv));
+  }
+}
+
 void MetricsCollector::OnEnd(const SimState& s) {
   Sample(s);
+  SampleString(s);
   SampleCalibration(s);
   SampleRoad(s);
   SampleAcceleration(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
@@ -222,6 +237,15 @@ void MetricsCollector::OnEnd(const SimState& s) {
     m_.time_drac_above_3_4_s[i] = static_cast<double>(steps_drac_high_[i]) * world_->dt_s;
   }
   m_.sim_time_s = s.t_s;
+  const auto ratio = [](double back, double front) {
+    return front > 0.0 ? back / front : std::numeric_limits<double>::quiet_NaN();
+  };
+  m_.speed_amplification_l2.clear();
+  m_.speed_amplification_linf.clear();
+  for (std::size_t i = 1; i < v0_.size(); ++i) {
+    m_.speed_amplification_l2.push_back(ratio(std::sqrt(dv_sq_sum_[i]), std::sqrt(dv_sq_sum_[i - 1])));
+    m_.speed_amplification_linf.push_back(ratio(dv_abs_max_[i], dv_abs_max_[i - 1]));
+  }
 }
 
 }  // namespace mixsim

@@ -91,6 +91,12 @@ struct RunMetrics {
   Calibration calibration;
   std::vector<double> max_decel_mps2;
   std::vector<double> max_jerk_mps3;
+  // String stability (docs/worlds.md, "String stability"): per consecutive pair, how much
+  // the back vehicle's speed deviation from its own initial speed, dv(t) = v(t) - v(t_0),
+  // is larger than the front one's over the run, in the L2 norm over the states and in the
+  // largest |dv| (NaN when the front vehicle never deviated). <= 1 along a string: the
+  // disturbance does not grow on its way back.
+  std::vector<double> speed_amplification_l2, speed_amplification_linf;
   // Physics plants only (empty / 0 otherwise). Per vehicle: the largest |offset| of
   // the front bumper from the road centreline. Off the road: a side of the car beyond
   // the paved half width, or the chassis no longer riding on its wheels (no wheel in
@@ -131,6 +137,8 @@ class MetricsCollector final : public RunObserver {
   std::int64_t tracked_step_ = 0;  // the last state the tracker has seen
   std::vector<double> prev_a_;
   bool have_prev_a_ = false;
+  std::vector<double> v0_, dv_sq_sum_, dv_abs_max_;  // per vehicle, for the string stability
+  void SampleString(const SimState& s);
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
   std::int64_t steps_av_hv_below_delta_ = 0;

@@ -11,6 +11,7 @@
 #include "controllers/api/controller.h"
 #include "models/arx.h"
 #include "models/driver_model.h"
+#include "sim/v2v_channel.h"
 
 namespace mixsim {
 
@@ -64,6 +65,7 @@ struct SimState {
   std::vector<bool> pair_contact;
   DriverState driver;   // the HV driver's memory and random stream
   SensorState sensor;
+  V2vChannel v2v;       // the AVs' messages in flight and delivered
   LowLevelState low_level;
 };
 

@@ -54,6 +54,7 @@ void Simulation::Reset() {
   // The sensor's own stream, so that sensing changes no other random number of the run.
   state_.sensor = SensorState{};
   state_.sensor.rng.seed(world_.seed ^ 0x5e4a50d1c0ffee01ULL);
+  state_.v2v = V2vChannel(world_.v2v, world_.NumAvs(), world_.dt_s, world_.seed ^ 0x7a2b9c4d5e6f0123ULL);
   driver_->Reset(Perceive(), &state_.driver);
   controller_->Reset();
   const bool collided = !collisions_.Start(world_, state_).empty();
@@ -105,6 +106,13 @@ void Simulation::Observe() {
   obs_.v_limit_mps.resize(ceiling.empty() ? 0 : static_cast<std::size_t>(preview_steps_));
   for (std::size_t i = 0; i < obs_.v_limit_mps.size(); ++i) {
     obs_.v_limit_mps[i] = ceiling.AtStep(state_.step + 1 + static_cast<std::int64_t>(i));
+  }
+  const std::vector<V2vReceived>& received = state_.v2v.Receive(state_.step);
+  obs_.v2v_a_mps2.resize(received.size());
+  obs_.v2v_age_s.resize(received.size());
+  for (std::size_t i = 0; i < received.size(); ++i) {
+    obs_.v2v_a_mps2[i] = received[i].a_mps2;
+    obs_.v2v_age_s[i] = received[i].age_s;
   }
 }
 
@@ -158,6 +166,7 @@ const StepRecord& Simulation::Step() {
   // The driver reacts to what it sees at t_k, before anything moves.
   const DesiredMotion hv = driver_->Step(Perceive(), &state_.driver);
   plant_->Advance(cmd_, hv, &state_, &record_.command);
+  state_.v2v.Send(record_.step, record_.command.av_a_mps2);  // what each AV was commanded from t_k
   record_.hv_a_mps2 = state_.hv_a_mps2;
   record_.hv_a_cmd_mps2 = hv.a_mps2;
   invalid_state_ = InvalidQuantity(state_);

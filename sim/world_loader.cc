@@ -139,6 +139,27 @@ void ReadSensing(const YAML::Node& node, ParamReader& parent, const Ctx& ctx, Wo
   r.Finish();
 }
 
+// v2v: `ideal` (every step, no loss, the shortest delay), or a map {delay_s, period_s, loss}.
+void ReadV2v(const YAML::Node& node, ParamReader& parent, const Ctx& ctx, WorldSpec* w) {
+  if (!node.IsMap()) {
+    const std::string text = parent.String("v2v", "");
+    if (text != "ideal") parent.Fail("v2v", "expected ideal or a map {delay_s, period_s, loss}, got '" + text + "'");
+    w->v2v = V2vSpec{};
+    return;
+  }
+  parent.Use("v2v");
+  const Params p = MapToParams(node, "v2v", ctx.src);
+  ParamReader r(p);
+  w->v2v.delay_s = r.Double("delay_s", 0.0, 0.0, limits::kMaxV2vDelayS);
+  w->v2v.period_s = r.Double("period_s", 0.0, 0.0, limits::kMaxV2vDelayS);
+  w->v2v.loss = r.Double("loss", 0.0, 0.0, limits::kMaxV2vLoss);
+  const double periods = w->v2v.period_s / w->dt_s;
+  if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods)) {
+    r.Fail("period_s", "expected a whole multiple of dt_s = " + Num(w->dt_s) + ", got " + Num(w->v2v.period_s));
+  }
+  r.Finish();
+}
+
 // hv.limits: `none`, or a map whose missing keys keep the Jeep-derived defaults.
 HvLimits ReadHvLimits(const YAML::Node& parent, ParamReader& hr, const std::string& path,
                       const Ctx& ctx) {
@@ -505,6 +526,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
   r.Use("hv");
   ReadHv(root["hv"], "hv", ctx, &w);
   if (r.Has("sensing")) ReadSensing(root["sensing"], r, ctx, &w);
+  if (r.Has("v2v")) ReadV2v(root["v2v"], r, ctx, &w);
   r.Require("reference", "a map with the lead reference speed");
   r.Use("reference");
   ReadReference(root["reference"], "reference", ctx, &w);

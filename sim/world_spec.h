@@ -15,6 +15,7 @@
 #include "sim/bullet/vehicle_params.h"
 #include "sim/reference.h"
 #include "sim/track.h"
+#include "sim/v2v_channel.h"
 
 namespace mixsim {
 
@@ -131,6 +132,7 @@ struct WorldSpec {
   HvLimits hv_limits;                       // hv.limits: what the HV's vehicle delivers
 
   SensingSpec sensing;
+  V2vSpec v2v;  // what the AVs tell each other (sim/v2v_channel.h); ideal by default
 
   ReferenceSpec reference;
   ControllerSpec controller;

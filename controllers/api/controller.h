@@ -25,7 +25,7 @@
 
 namespace mixsim {
 
-inline constexpr std::uint32_t kControllerApiVersion = 4;
+inline constexpr std::uint32_t kControllerApiVersion = 5;
 
 struct VehicleLimits {
   double v_min_mps = 0.0;
@@ -78,6 +78,12 @@ struct Observation {
   // an obstacle, a stop line, a speed ceiling), already shaped by the AV braking limit
   // so that a leader below it can always stay below it. Empty when the world sets none.
   std::vector<double> v_limit_mps;
+  // What the AVs told each other over V2V (the world's `v2v` channel: delay, rate, loss),
+  // per AV leader first: the commanded acceleration in its newest delivered message and
+  // that message's age (+inf before the first). A cooperative controller's feedforward;
+  // the positions and speeds above are its sensors.
+  std::vector<double> v2v_a_mps2;
+  std::vector<double> v2v_age_s;
 };
 
 struct Command {

@@ -8,7 +8,8 @@
 // input x it perceived), rho = exp(-T / theta), w ~ N(0, (1 - rho^2) sigma_eta^2), and the
 // FITC variance lambda(x) and sigma_eps^2 as white noise on the acceleration. This is the
 // exact sequential posterior of the FITC model for the one human followed: a fixed budget
-// of 3 + M states (M <= kMaxInducing inducing inputs), O((3 + M) M) per step. The epistemic
+// of 3 + M states (M <= kMaxInducing inducing inputs), O((3 + M)^2) per step (the
+// measurement update of the dense covariance; the prediction is O((3 + M) M)). The epistemic
 // variance a(x)^T P_uu a(x) shrinks where the human has been watched and stays at the
 // prior sigma_f^2 where it has not (lambda(x) -> sigma_f^2 far from the inducing inputs).
 // A stopped human (measured and predicted speed at 0) tells nothing about its residual: the

@@ -91,7 +91,7 @@ TEST(MetricList, KeysAreUniqueAndKeepMetricsJsonsNames) {
                                          "min_time_headway_s", "cc_satisfaction", "cc_satisfaction_attainable",
                                          "cc_steps", "cc_satisfied_steps", "cc_attainable_steps",
                                          "cc_attainable_satisfied_steps", "hv_prediction_calibration",
-                                         "relaxed_steps"}));
+                                         "relaxed_steps", "speed_amplification_l2", "speed_amplification_linf"}));
 }
 
 TEST(MetricList, TableShowsTheWorstOfPerPairMetricsAndPaperValues) {

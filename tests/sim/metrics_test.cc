@@ -61,6 +61,38 @@ TEST(Metrics, TimeToCollisionDecelerationAndJerkByHand) {
 
 // Time below Δ counts a step when any consecutive gap is below Δ; the AV-HV figure (the
 // chance constraint's) only when the last AV's gap to the human is.
+TEST(Metrics, SpeedAmplificationAlongTheStringByHand) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  MetricsCollector m;
+  // Deviations from the initial 10 m/s: av1 -1, +1; av2 -2, 0; the HV none.
+  const SimState s0 = At(0, {0, -20, -40}, {10, 10, 10}, {0, 0, 0});
+  const SimState s1 = At(1, {5, -15, -35}, {9, 8, 10}, {-2, -4, 0});
+  const SimState s2 = At(2, {10, -10, -30}, {11, 10, 10}, {4, 4, 0});
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnStep(s1, rec);
+  m.OnEnd(s2);
+  const RunMetrics& r = m.metrics();
+  ASSERT_EQ(r.speed_amplification_l2.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.speed_amplification_l2[0], std::sqrt(4.0) / std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(r.speed_amplification_linf[0], 2.0 / 1.0);
+  EXPECT_DOUBLE_EQ(r.speed_amplification_l2[1], 0.0);    // the HV damps av2's deviation fully
+  EXPECT_DOUBLE_EQ(r.speed_amplification_linf[1], 0.0);
+}
+
+TEST(Metrics, SpeedAmplificationIsUndefinedWithoutADisturbance) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -40}, {10, 10, 10}, {0, 0, 0});
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnEnd(At(1, {5, -15, -35}, {10, 10, 10}, {0, 0, 0}));
+  EXPECT_TRUE(std::isnan(m.metrics().speed_amplification_l2[0]));
+  EXPECT_TRUE(std::isnan(m.metrics().speed_amplification_linf[1]));
+}
+
 TEST(Metrics, TimeBelowDeltaForAnyGapAndForTheAvHvGap) {
   std::string text = kWorld;
   text.replace(text.find("  length_m: 5\n"), 13, "  length_m: 5\n  delta_m: 10\n");

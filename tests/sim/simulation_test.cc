@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -96,6 +97,44 @@ class LimitRecorder final : public Controller {
   void Reset() override {}
   std::vector<std::vector<double>> limits, refs;
 };
+
+// A controller that commands 0.1 k m/s^2 at step k and keeps what V2V showed it.
+class V2vRecorder final : public Controller {
+ public:
+  int PreviewSteps() const override { return 1; }
+  void Step(const Observation& obs, Command* cmd, Diagnostics*) override {
+    seen.push_back(obs.v2v_a_mps2);
+    ages.push_back(obs.v2v_age_s);
+    const double a = 0.1 * static_cast<double>(obs.step);
+    cmd->av_a_mps2 = {a, -a};
+  }
+  void Reset() override {}
+  std::vector<std::vector<double>> seen, ages;
+};
+
+TEST(Simulation, V2vShowsTheCommandsSentThroughTheWorldsChannel) {
+  const WorldSpec w = ParseWorld(std::string(kTwoAvs) + "v2v: {delay_s: 0.25}\n", "w.yaml", ".");
+  KinematicPlant plant(w);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(w);
+  V2vRecorder ctrl;
+  Simulation sim(w, &ctrl, &plant, driver.get());
+  while (!sim.Done()) sim.Step();
+  ASSERT_EQ(ctrl.seen.size(), 30u);
+  // 0.25 s is 3 steps (never early): step k sees the commands of step k - 3, 0.3 s old.
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(ctrl.ages[k][0], std::numeric_limits<double>::infinity()) << k;
+  for (std::size_t k = 3; k < 30; ++k) {
+    ASSERT_EQ(ctrl.seen[k].size(), 2u);
+    EXPECT_DOUBLE_EQ(ctrl.seen[k][0], 0.1 * static_cast<double>(k - 3)) << k;
+    EXPECT_DOUBLE_EQ(ctrl.seen[k][1], -0.1 * static_cast<double>(k - 3)) << k;
+    EXPECT_NEAR(ctrl.ages[k][1], 0.3, 1e-12) << k;
+  }
+  // A reset replays the channel from its empty start.
+  sim.Reset();
+  ctrl.seen.clear();
+  ctrl.ages.clear();
+  sim.Step();
+  EXPECT_EQ(ctrl.ages[0][0], std::numeric_limits<double>::infinity());
+}
 
 TEST(Simulation, ObservesTheLeadersCeilingAtTheNextPreviewSteps) {
   // 10 -> 4 m/s at 2 s, b = 4: c(t) = min(10, 4 + 4 (2 - t)), from 0.5 s down to 4 at 2 s.

@@ -77,7 +77,7 @@ TEST(WorldLoader, CountAndSpacingBuildThePlatoon) {
 TEST(WorldLoader, UnknownKey) {
   EXPECT_EQ(ErrorOf(Replace(kWorld, "dt_s: 0.1", "dt_s: 0.1\nhorizon: 3")),
             "w.yaml:3:1: horizon: unknown key; expected one of name, description, dt_s, "
-            "duration_s, seed, on_collision, platoon, hv, sensing, reference, controller, plant, output, paper, got "
+            "duration_s, seed, on_collision, platoon, hv, sensing, v2v, reference, controller, plant, output, paper, got "
             "'horizon'");
 }
 
@@ -301,7 +301,7 @@ TEST(WorldLoader, BlamesTheSetForABadOverride) {
             "'platoon..delta_m'");
   EXPECT_EQ(ErrorOf(kWorld, {"foo.bar=1"}),
             "--set foo.bar: foo: unknown key; expected one of name, description, dt_s, duration_s, seed, on_collision, "
-            "platoon, hv, sensing, reference, controller, plant, output, paper, got 'foo'");
+            "platoon, hv, sensing, v2v, reference, controller, plant, output, paper, got 'foo'");
 }
 
 TEST(WorldLoader, NamesATypoInsteadOfTheMissingKey) {
