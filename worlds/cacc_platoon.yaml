@@ -36,5 +36,6 @@ controller:
   name: cacc
   params: {law: ploeg, time_gap_s: 0.7}
   extra_params:
-    # The same string under a radar-only ACC with a short time gap (controllers/acc/README.md).
-    acc: {inherit_params: false, time_gap_s: 0.3}
+    # The same string under a radar-only ACC with a short time gap (controllers/acc/README.md),
+    # from the same equilibrium (20 m + 0.3 s x 20 m/s = 26 m).
+    acc: {inherit_params: false, time_gap_s: 0.3, standstill_m: 20}
