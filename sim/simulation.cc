@@ -59,6 +59,7 @@ void Simulation::Reset() {
   controller_->Reset();
   const bool collided = !collisions_.Start(world_, state_).empty();
   stopped_at_collision_ = collided && world_.StopsAtCollision();
+  invalid_state_.clear();  // a rerun starts valid, whatever ended the last one
 }
 
 DriverInput Simulation::Perceive() const {

@@ -1,23 +1,23 @@
 # Does GP-MPC deliver the probability its chance constraint promises, and what does it
-# cost? The emergency-braking world against 100 sampled humans (a continuous
+# cost? The emergency-braking world against 200 sampled humans (a continuous
 # human drawn per seed from the IDM population fitted on the logs, with its
 # Ornstein-Uhlenbeck variability: docs/hv_model.md), nominal MPC against GP-MPC at
 # p_def = 0.9, 0.95, 0.99 and GP-MPC's oracle (told the human's drawn profile: a
 # diagnostic, the value of knowing the human). Otherwise no controller is told which human
 # drives: they predict with the pooled model, GP-MPC learns online what this human does
-# unexplained. 500 runs (seeds: {count: 200} for the full study); WLTP is
+# unexplained. 1000 runs; WLTP is
 # sweeps/chance_constraint_wltp.yaml. The result is in
 # docs/reproduction.md ("Chance constraint"). Run it with
 #   mixsim sweep plan sweeps/chance_constraint.yaml --out results/chance_constraint
 #   mixsim sweep run results/chance_constraint && mixsim sweep gather results/chance_constraint
 name: chance_constraint
-description: EB, 100 sampled humans, nominal MPC against GP-MPC at p_def 0.9 / 0.95 / 0.99 and its oracle.
+description: EB, 200 sampled humans, nominal MPC against GP-MPC at p_def 0.9 / 0.95 / 0.99 and its oracle.
 worlds: [../worlds/emergency_braking.yaml]
 set:
   hv.driver.profile: sample
   hv.driver.mode: sample
   on_collision: stop
-seeds: {count: 100, first: 1}
+seeds: {count: 200, first: 1}
 controllers:
   - nominal_mpc
   - name: gp_mpc

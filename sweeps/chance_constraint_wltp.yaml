@@ -1,16 +1,15 @@
-# sweeps/chance_constraint.yaml on the WLTP world (180 s): 50 sampled humans (fewer, for
-# the time the study had), nominal MPC against GP-MPC at p_def 0.95 and its oracle.
-# 150 runs; the result is in docs/reproduction.md ("Chance constraint"). Run it with
+# sweeps/chance_constraint.yaml on the WLTP world (180 s): 200 sampled humans, nominal MPC
+# against GP-MPC at p_def 0.95 and its oracle. 600 runs; the result is in docs/reproduction.md ("Chance constraint"). Run it with
 #   mixsim sweep plan sweeps/chance_constraint_wltp.yaml --out results/chance_constraint_wltp
 #   mixsim sweep run results/chance_constraint_wltp && mixsim sweep gather results/chance_constraint_wltp
 name: chance_constraint_wltp
-description: WLTP, 50 sampled humans, nominal MPC against GP-MPC at p_def 0.95 and its oracle.
+description: WLTP, 200 sampled humans, nominal MPC against GP-MPC at p_def 0.95 and its oracle.
 worlds: [../worlds/wltp.yaml]
 set:
   hv.driver.profile: sample
   hv.driver.mode: sample
   on_collision: stop
-seeds: {count: 50, first: 1}
+seeds: {count: 200, first: 1}
 controllers:
   - nominal_mpc
   - gp_mpc

@@ -10,6 +10,7 @@ foreach(t platoon_mpc platoon_qp condensed_qp feasibility fallback qp mpc_config
 endforeach()
 mixsim_add_test(acc_test SOURCES controllers/acc/acc_test.cc LIBS mixsim_acc)
 mixsim_add_test(cacc_test SOURCES controllers/cacc/cacc_test.cc LIBS mixsim_cacc)
+mixsim_add_test(wave_damper_test SOURCES controllers/wave_damper/wave_damper_test.cc LIBS mixsim_wave_damper)
 mixsim_add_test(arx_driver_test SOURCES models/arx/arx_driver_test.cc LIBS mixsim_models)
 mixsim_add_test(driver_factory_test SOURCES models/driver_factory_test.cc LIBS mixsim_models)
 mixsim_add_test(reference_test SOURCES sim/reference_test.cc LIBS mixsim_sim)

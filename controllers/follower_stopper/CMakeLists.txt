@@ -1,0 +1,1 @@
+mixsim_add_controller(follower_stopper SOURCES register.cc LIBS mixsim_wave_damper)

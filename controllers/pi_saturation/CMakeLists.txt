@@ -1,0 +1,1 @@
+mixsim_add_controller(pi_saturation SOURCES register.cc LIBS mixsim_wave_damper)
