@@ -145,6 +145,31 @@ std::vector<MetricDef> MakeBuiltin() {
   d.values = [](const RunMetrics& m) { return m.speed_amplification_linf; };
   add(d);
 
+  // Traffic and energy (sim/metrics.h).
+  d = {};
+  d.key = "mean_speed_mps", d.label = "mean speed", d.unit = "m/s";
+  d.in_table = false;
+  d.values = [](const RunMetrics& m) { return One(m.mean_speed_mps); };
+  add(d);
+
+  d = {};
+  d.key = "speed_std_across_mps", d.label = "speed spread across vehicles", d.unit = "m/s", d.decimals = 3;
+  d.in_table = false;
+  d.values = [](const RunMetrics& m) { return One(m.speed_std_across_mps); };
+  add(d);
+
+  d = {};
+  d.key = "braking_events", d.label = "braking events", d.unit = "", d.shape = MetricShape::kPerVehicle;
+  d.integer = true, d.summary = MetricSummary::kHighest, d.in_table = false;
+  d.values = [](const RunMetrics& m) { return m.braking_events; };
+  add(d);
+
+  d = {};
+  d.key = "drive_energy_j", d.label = "drive energy", d.unit = "J", d.shape = MetricShape::kPerVehicle;
+  d.display_scale = 1e-3, d.display_unit = "kJ", d.decimals = 1, d.in_table = false;
+  d.values = [](const RunMetrics& m) { return m.drive_energy_j; };
+  add(d);
+
   // The chance constraint (17g) as realised: the share of steps with the last AV-HV gap
   // >= Delta, over every step and over the attainable ones (sim/metrics.h), and the
   // counts they are made of (the sweeps pool them).

@@ -52,6 +52,12 @@ void MetricsCollector::OnStart(const WorldSpec& world, const SimState& s) {
   v0_.push_back(s.hv_v_mps);
   dv_sq_sum_.assign(v0_.size(), 0.0);
   dv_abs_max_.assign(v0_.size(), 0.0);
+  speed_sum_ = speed_std_sum_ = 0.0;
+  speed_samples_ = 0;
+  braking_.assign(v0_.size(), false);
+  prev_v_ = v0_;
+  m_.braking_events.assign(v0_.size(), 0.0);
+  m_.drive_energy_j.assign(v0_.size(), 0.0);
   controller_times_.clear();
   steps_below_delta_ = 0;
   steps_av_hv_below_delta_ = 0;
@@ -180,6 +186,7 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
   SampleString(before);
+  SampleTraffic(before);
   const std::vector<double> g = Gaps(before);
   const double below = world_->delta_m - kBelowDeltaMargin_m;
   if (*std::min_element(g.begin(), g.end()) < below) ++steps_below_delta_;
@@ -217,9 +224,36 @@ void MetricsCollector::SampleString(const SimState& s) {
   }
 }
 
+void MetricsCollector::SampleTraffic(const SimState& s) {
+  const std::size_t n = v0_.size();
+  double sum = 0.0, sum_sq = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool is_hv = i + 1 == n;
+    const double v = is_hv ? s.hv_v_mps : s.av_v_mps[i];
+    sum += v;
+    sum_sq += v * v;
+    if (s.step == 0) continue;  // the state at t_0 has no period behind it
+    const double a = is_hv ? s.hv_a_mps2 : s.av_a_mps2[i];
+    if (a < -kBrakingEventMps2 && !braking_[i]) m_.braking_events[i] += 1.0;
+    braking_[i] = a < -kBrakingEventMps2;
+    const VehicleParams& car = is_hv ? world_->plant.hv : world_->plant.av;
+    const double v_mean = 0.5 * (v + prev_v_[i]);
+    double force = car.mass_kg * a + 0.5 * kAirDensityKgpm3 * car.drag_cd * car.frontal_area_m2 * v_mean * v_mean;
+    if (v_mean > 0.0) force += car.rolling_resistance * car.mass_kg * kGravityMps2;
+    const double work = force * v_mean * world_->dt_s;
+    if (work > 0.0) m_.drive_energy_j[i] += work / car.powertrain.efficiency;
+    prev_v_[i] = v;
+  }
+  const double mean = sum / static_cast<double>(n);
+  speed_sum_ += sum;
+  speed_std_sum_ += std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - mean * mean));
+  speed_samples_ += 1;
+}
+
 void MetricsCollector::OnEnd(const SimState& s) {
   Sample(s);
   SampleString(s);
+  SampleTraffic(s);
   SampleCalibration(s);
   SampleRoad(s);
   SampleAcceleration(s);  // OnStep saw the states t_0 .. t_{K-1}; this is t_K.
@@ -240,6 +274,8 @@ void MetricsCollector::OnEnd(const SimState& s) {
   const auto ratio = [](double back, double front) {
     return front > 0.0 ? back / front : std::numeric_limits<double>::quiet_NaN();
   };
+  m_.mean_speed_mps = speed_sum_ / static_cast<double>(std::max<std::int64_t>(1, speed_samples_) * v0_.size());
+  m_.speed_std_across_mps = speed_std_sum_ / static_cast<double>(std::max<std::int64_t>(1, speed_samples_));
   m_.speed_amplification_l2.clear();
   m_.speed_amplification_linf.clear();
   for (std::size_t i = 1; i < v0_.size(); ++i) {

@@ -44,6 +44,15 @@ inline constexpr double kDracHighMps2 = 3.4;  // m/s^2: a hard braking to avoid 
 // states and the world's limits, and a platoon boxed in is the most a controller can do
 // for the gap behind it, so no controller gains by reaching it.
 inline constexpr double kBoxedSpeedMps = 0.05;
+
+// A braking event starts when a vehicle's realised acceleration falls below -this.
+inline constexpr double kBrakingEventMps2 = 1.0;
+// The road-load model of the drive energy: over each period, the tractive force
+// F = m a + 1/2 rho C_d A v^2 + C_rr m g (v > 0) at the period's mean speed v, with the
+// vehicle's preset (plant.av / plant.hv: mass, drag, frontal area, rolling resistance);
+// the work F v dt where it is positive, divided by the drivetrain's efficiency.
+inline constexpr double kAirDensityKgpm3 = 1.2;
+inline constexpr double kGravityMps2 = 9.81;
 inline constexpr double kBoxedGapM = 0.5;
 
 // The levels of the predictive intervals whose coverage is measured (two-sided, central).
@@ -97,6 +106,15 @@ struct RunMetrics {
   // largest |dv| (NaN when the front vehicle never deviated). <= 1 along a string: the
   // disturbance does not grow on its way back.
   std::vector<double> speed_amplification_l2, speed_amplification_linf;
+  // Traffic measures (docs/worlds.md, "Traffic and energy"): the mean speed over vehicles
+  // and states; the mean over states of the standard deviation of the speeds across the
+  // vehicles; per vehicle, the braking events (episodes with the realised acceleration
+  // below -kBrakingEventMps2) and the drive energy (the engine-side work of the road-load
+  // model below, no recovery when braking), J.
+  double mean_speed_mps = 0.0;
+  double speed_std_across_mps = 0.0;
+  std::vector<double> braking_events;
+  std::vector<double> drive_energy_j;
   // Physics plants only (empty / 0 otherwise). Per vehicle: the largest |offset| of
   // the front bumper from the road centreline. Off the road: a side of the car beyond
   // the paved half width, or the chassis no longer riding on its wheels (no wheel in
@@ -139,6 +157,11 @@ class MetricsCollector final : public RunObserver {
   bool have_prev_a_ = false;
   std::vector<double> v0_, dv_sq_sum_, dv_abs_max_;  // per vehicle, for the string stability
   void SampleString(const SimState& s);
+  double speed_sum_ = 0.0, speed_std_sum_ = 0.0;
+  std::int64_t speed_samples_ = 0;
+  std::vector<bool> braking_;  // per vehicle: in a braking event
+  std::vector<double> prev_v_;  // per vehicle: the speed of the state before, for the energy
+  void SampleTraffic(const SimState& s);
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
   std::int64_t steps_av_hv_below_delta_ = 0;

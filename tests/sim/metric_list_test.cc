@@ -91,7 +91,8 @@ TEST(MetricList, KeysAreUniqueAndKeepMetricsJsonsNames) {
                                          "min_time_headway_s", "cc_satisfaction", "cc_satisfaction_attainable",
                                          "cc_steps", "cc_satisfied_steps", "cc_attainable_steps",
                                          "cc_attainable_satisfied_steps", "hv_prediction_calibration",
-                                         "relaxed_steps", "speed_amplification_l2", "speed_amplification_linf"}));
+                                         "relaxed_steps", "speed_amplification_l2", "speed_amplification_linf",
+                                         "mean_speed_mps", "speed_std_across_mps", "braking_events", "drive_energy_j"}));
 }
 
 TEST(MetricList, TableShowsTheWorstOfPerPairMetricsAndPaperValues) {

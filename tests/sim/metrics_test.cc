@@ -81,6 +81,34 @@ TEST(Metrics, SpeedAmplificationAlongTheStringByHand) {
   EXPECT_DOUBLE_EQ(r.speed_amplification_linf[1], 0.0);
 }
 
+TEST(Metrics, TrafficMeasuresAndDriveEnergyByHand) {
+  const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
+  MetricsCollector m;
+  const SimState s0 = At(0, {0, -20, -40}, {10, 10, 10}, {0, 0, 0});
+  const SimState s1 = At(1, {5, -15, -35}, {9, 8, 10}, {-2, -4, 0});
+  const SimState s2 = At(2, {10, -10, -30}, {11, 10, 10}, {4, 4, 0});
+  m.OnStart(w, s0);
+  StepRecord rec;
+  m.OnStep(s0, rec);
+  m.OnStep(s1, rec);
+  m.OnEnd(s2);
+  const RunMetrics& r = m.metrics();
+  EXPECT_DOUBLE_EQ(r.mean_speed_mps, (30.0 + 27.0 + 31.0) / 9.0);
+  EXPECT_NEAR(r.speed_std_across_mps, (0.0 + std::sqrt(2.0 / 3.0) + std::sqrt(2.0 / 9.0)) / 3.0, 1e-12);
+  EXPECT_EQ(r.braking_events, (std::vector<double>{1, 1, 0}));
+  // Tractive force m a + 1/2 rho Cd A v^2 + Crr m g at the period's mean speed, work F v dt where positive,
+  // over the drivetrain's efficiency: av1 brakes over the first period (no work), then accelerates at 4 m/s^2
+  // at a mean of 10 m/s; the HV cruises at 10 m/s over both.
+  const auto load = [](const VehicleParams& c, double a, double v) {
+    return c.mass_kg * a + 0.5 * 1.2 * c.drag_cd * c.frontal_area_m2 * v * v + c.rolling_resistance * c.mass_kg * 9.81;
+  };
+  const VehicleParams& av = w.plant.av;
+  const VehicleParams& hv = w.plant.hv;
+  ASSERT_LT(load(av, -2.0, 9.5), 0.0);
+  EXPECT_NEAR(r.drive_energy_j[0], load(av, 4.0, 10.0) * 10.0 * 0.5 / av.powertrain.efficiency, 1e-6);
+  EXPECT_NEAR(r.drive_energy_j[2], 2.0 * load(hv, 0.0, 10.0) * 10.0 * 0.5 / hv.powertrain.efficiency, 1e-6);
+}
+
 TEST(Metrics, SpeedAmplificationIsUndefinedWithoutADisturbance) {
   const WorldSpec w = ParseWorld(kWorld, "w.yaml", ".");
   MetricsCollector m;
