@@ -26,6 +26,8 @@ const std::vector<std::pair<std::string_view, double>>& Tolerances() {
       {"_throttle", 1e-6}, {"_brake", 1e-6},  // pedal fractions
       {"_m", 1e-6},        // positions, gaps, slack, lateral offsets
       {"_s", 1e-6},        // times: TTC, time below a threshold
+      {"_l2", 1e-6}, {"_linf", 1e-6},  // ratios of speed-deviation norms (string stability)
+      {"_j", 1.0},         // energies (MJ over a run; sums of force x speed x dt)
   };
   return t;
 }

@@ -19,6 +19,10 @@ TEST(Tolerance, FollowsTheUnitSuffix) {
   EXPECT_EQ(Tolerance("min_ttc_s"), 1e-6);
   EXPECT_EQ(Tolerance("av1_engine_rpm"), 1e-3);
   EXPECT_EQ(Tolerance("hv_throttle"), 1e-6);
+  EXPECT_EQ(Tolerance("speed_amplification_l2"), 1e-6);
+  EXPECT_EQ(Tolerance("speed_amplification_linf"), 1e-6);
+  EXPECT_EQ(Tolerance("drive_energy_j"), 1.0);
+  EXPECT_EQ(Tolerance("braking_events"), 0.0);
   // Counts, statuses and names must be equal.
   EXPECT_EQ(Tolerance("solver_iterations"), 0.0);
   EXPECT_EQ(Tolerance("av1_gear"), 0.0);
