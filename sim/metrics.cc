@@ -128,7 +128,7 @@ void MetricsCollector::SampleSafety(const SimState& s) {
     const double closing = v_back - v_front;
     if (!(closing > 0.0)) continue;
     const double ttc = g / closing;
-    const double drac = g > 0.0 ? closing * closing / (2.0 * g) : std::numeric_limits<double>::infinity();
+    const double drac = DracMps2(g, closing);
     steps_ttc_low_[i] += ttc < kTtcLowS;
     steps_ttc_high_[i] += ttc < kTtcHighS;
     steps_drac_high_[i] += drac > kDracHighMps2;
@@ -185,7 +185,6 @@ void MetricsCollector::OnStep(const SimState& before, const StepRecord& rec) {
   if (SampleRoad(before)) ++steps_off_road_;
   // The state at t_0 carries no realised acceleration yet.
   if (before.step > 0) SampleAcceleration(before);
-  SampleString(before);
   SampleTraffic(before);
   const std::vector<double> g = Gaps(before);
   const double below = world_->delta_m - kBelowDeltaMargin_m;
@@ -215,15 +214,6 @@ void MetricsCollector::SampleAcceleration(const SimState& s) {
   have_prev_a_ = true;
 }
 
-void MetricsCollector::SampleString(const SimState& s) {
-  for (std::size_t i = 0; i < v0_.size(); ++i) {
-    const double v = i < s.av_v_mps.size() ? s.av_v_mps[i] : s.hv_v_mps;
-    const double dv = v - v0_[i];
-    dv_sq_sum_[i] += dv * dv;
-    dv_abs_max_[i] = std::max(dv_abs_max_[i], std::abs(dv));
-  }
-}
-
 void MetricsCollector::SampleTraffic(const SimState& s) {
   const std::size_t n = v0_.size();
   double sum = 0.0, sum_sq = 0.0;
@@ -232,6 +222,9 @@ void MetricsCollector::SampleTraffic(const SimState& s) {
     const double v = is_hv ? s.hv_v_mps : s.av_v_mps[i];
     sum += v;
     sum_sq += v * v;
+    const double dv = v - v0_[i];
+    dv_sq_sum_[i] += dv * dv;
+    dv_abs_max_[i] = std::max(dv_abs_max_[i], std::abs(dv));
     if (s.step == 0) continue;  // the state at t_0 has no period behind it
     const double a = is_hv ? s.hv_a_mps2 : s.av_a_mps2[i];
     if (a < -kBrakingEventMps2 && !braking_[i]) m_.braking_events[i] += 1.0;
@@ -252,7 +245,6 @@ void MetricsCollector::SampleTraffic(const SimState& s) {
 
 void MetricsCollector::OnEnd(const SimState& s) {
   Sample(s);
-  SampleString(s);
   SampleTraffic(s);
   SampleCalibration(s);
   SampleRoad(s);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ inline constexpr double kBelowDeltaMargin_m = 1e-6;
 //   TTC = g / dv,  DRAC = dv^2 / (2 g),  time headway = g / v_follower (v_follower > 0).
 inline constexpr double kTtcLowS = 1.5, kTtcHighS = 3.0;  // s: "critical" and "uncomfortable"
 inline constexpr double kDracHighMps2 = 3.4;  // m/s^2: a hard braking to avoid the crash (Archer 2005)
+// DRAC of a pair closing at closing_mps > 0 with bumper gap gap_m (inf at a gap of 0 or less).
+inline double DracMps2(double gap_m, double closing_mps) {
+  return gap_m > 0.0 ? closing_mps * closing_mps / (2.0 * gap_m) : std::numeric_limits<double>::infinity();
+}
 
 // The chance constraint's attainable steps (docs/worlds.md, "Chance constraint"): a step
 // with the AV-HV gap below Delta is unattainable when the platoon was boxed in, so that
@@ -44,6 +49,7 @@ inline constexpr double kDracHighMps2 = 3.4;  // m/s^2: a hard braking to avoid 
 // states and the world's limits, and a platoon boxed in is the most a controller can do
 // for the gap behind it, so no controller gains by reaching it.
 inline constexpr double kBoxedSpeedMps = 0.05;
+inline constexpr double kBoxedGapM = 0.5;
 
 // A braking event starts when a vehicle's realised acceleration falls below -this.
 inline constexpr double kBrakingEventMps2 = 1.0;
@@ -53,7 +59,6 @@ inline constexpr double kBrakingEventMps2 = 1.0;
 // the work F v dt where it is positive, divided by the drivetrain's efficiency.
 inline constexpr double kAirDensityKgpm3 = 1.2;
 inline constexpr double kGravityMps2 = 9.81;
-inline constexpr double kBoxedGapM = 0.5;
 
 // The levels of the predictive intervals whose coverage is measured (two-sided, central).
 inline constexpr std::array<double, 4> kCalibrationLevels = {0.5, 0.9, 0.95, 0.99};
@@ -156,12 +161,11 @@ class MetricsCollector final : public RunObserver {
   std::vector<double> prev_a_;
   bool have_prev_a_ = false;
   std::vector<double> v0_, dv_sq_sum_, dv_abs_max_;  // per vehicle, for the string stability
-  void SampleString(const SimState& s);
   double speed_sum_ = 0.0, speed_std_sum_ = 0.0;
   std::int64_t speed_samples_ = 0;
   std::vector<bool> braking_;  // per vehicle: in a braking event
   std::vector<double> prev_v_;  // per vehicle: the speed of the state before, for the energy
-  void SampleTraffic(const SimState& s);
+  void SampleTraffic(const SimState& s);  // string stability, traffic measures, energy
   std::vector<double> controller_times_;
   std::int64_t steps_below_delta_ = 0;
   std::int64_t steps_av_hv_below_delta_ = 0;

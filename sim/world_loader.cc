@@ -23,6 +23,12 @@ std::string Num(double v) {
   return os.str();
 }
 
+// x is a whole multiple of dt (to a relative 1e-9, the representation error of e.g. 0.15 / 0.05).
+bool IsWholeMultiple(double x, double dt) {
+  const double n = x / dt;
+  return std::abs(n - std::round(n)) <= 1e-9 * std::max(1.0, n);
+}
+
 // A world name names its output directory (results/NAME): one safe path component.
 bool IsSafeName(const std::string& n) {
   return !n.empty() && n != "." && n != ".." &&
@@ -153,8 +159,7 @@ void ReadV2v(const YAML::Node& node, ParamReader& parent, const Ctx& ctx, WorldS
   w->v2v.delay_s = r.Double("delay_s", 0.0, 0.0, limits::kMaxV2vDelayS);
   w->v2v.period_s = r.Double("period_s", 0.0, 0.0, limits::kMaxV2vDelayS);
   w->v2v.loss = r.Double("loss", 0.0, 0.0, limits::kMaxV2vLoss);
-  const double periods = w->v2v.period_s / w->dt_s;
-  if (std::abs(periods - std::round(periods)) > 1e-9 * std::max(1.0, periods)) {
+  if (!IsWholeMultiple(w->v2v.period_s, w->dt_s)) {
     r.Fail("period_s", "expected a whole multiple of dt_s = " + Num(w->dt_s) + ", got " + Num(w->v2v.period_s));
   }
   r.Finish();
@@ -504,7 +509,7 @@ WorldSpec Build(const YAML::Node& root, const Ctx& ctx) {
     r.Fail("duration_s", "expected at most " + std::to_string(limits::kMaxSteps) +
                              " steps (duration_s / dt_s), got " + Num(steps));
   }
-  if (std::abs(steps - std::round(steps)) > 1e-9 * std::max(1.0, steps)) {
+  if (!IsWholeMultiple(w.duration_s, w.dt_s)) {
     r.Fail("duration_s", "expected a whole multiple of dt_s = " + Num(w.dt_s) + ", got " +
                              Num(w.duration_s));
   }

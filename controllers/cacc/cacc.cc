@@ -8,7 +8,7 @@ namespace mixsim {
 CaccConfig ReadCaccConfig(const ControllerContext& ctx, const Params& params) {
   ParamReader r(params);
   CaccConfig cfg;
-  cfg.law = r.Choice("law", cfg.law, {"ploeg", "path"});
+  cfg.law = r.Choice("law", "ploeg", {"ploeg", "path"}) == "ploeg" ? CaccLaw::kPloeg : CaccLaw::kPath;
   cfg.k_ref = r.PositiveDouble("k_ref", cfg.k_ref);
   cfg.time_gap_s = r.PositiveDouble("time_gap_s", cfg.time_gap_s);
   cfg.standstill_m = r.Double("standstill_m", std::max(cfg.standstill_m, ctx.delta_m), 0.0);
@@ -45,7 +45,7 @@ void Cacc::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
     const double gap_m = obs.av_p_m[i - 1] - obs.av_p_m[i];
     const double v = obs.av_v_mps[i], v_front = obs.av_v_mps[i - 1];
     double a = 0.0;
-    if (cfg_.law == "ploeg") {
+    if (cfg_.law == CaccLaw::kPloeg) {
       const double h = cfg_.time_gap_s;
       const double e = gap_m - (cfg_.standstill_m + h * v);
       const double e_dot = v_front - v - h * obs.av_a_mps2[i];

@@ -17,15 +17,16 @@
 #pragma once
 
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "controllers/api/controller.h"
 
 namespace mixsim {
 
+enum class CaccLaw { kPloeg, kPath };
+
 struct CaccConfig {
-  std::string law = "ploeg";   // ploeg | path
+  CaccLaw law = CaccLaw::kPloeg;  // law: ploeg | path
   double k_ref = 0.5;          // 1/s, the leader's cruise control
   // ploeg (the defaults of Ploeg et al. 2011's experiments, h of their 2014 paper's range)
   double time_gap_s = 0.7;     // h

@@ -7,12 +7,12 @@
 
 namespace mixsim {
 
-WaveDamperConfig ReadWaveDamperConfig(const std::string& law, const Params& params) {
+WaveDamperConfig ReadWaveDamperConfig(WaveDamperLaw law, const Params& params) {
   ParamReader r(params);
   WaveDamperConfig c;
   c.law = law;
   c.speed_time_s = r.Double("speed_time_s", c.speed_time_s, 0.0);
-  if (law == "follower_stopper") {
+  if (law == WaveDamperLaw::kFollowerStopper) {
     c.desired_speed_mps = r.Double("desired_speed_mps", c.desired_speed_mps, 0.0);
     c.dx10_m = r.Double("dx10_m", c.dx10_m, 0.0);
     c.dx20_m = r.Double("dx20_m", c.dx20_m, 0.0);
@@ -91,7 +91,7 @@ void WaveDamper::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
       const double dx = obs.av_p_m[i - 1] - length - obs.av_p_m[i];
       const double v_lead = obs.av_v_mps[i - 1];
       const double u = cfg_.desired_speed_mps > 0.0 ? cfg_.desired_speed_mps : v_ref;
-      v_cmd = cfg_.law == "follower_stopper" ? FollowerStopper(dx, v, v_lead, u) : PiSaturation(i, dx, v, v_lead);
+      v_cmd = cfg_.law == WaveDamperLaw::kFollowerStopper ? FollowerStopper(dx, v, v_lead, u) : PiSaturation(i, dx, v, v_lead);
     }
     cmd->av_a_mps2[i] = std::clamp((v_cmd - v) / tau, ctx_.limits.a_min_mps2, ctx_.limits.a_max_mps2);
   }
@@ -99,11 +99,11 @@ void WaveDamper::Step(const Observation& obs, Command* cmd, Diagnostics* diag) {
 }
 
 std::unique_ptr<Controller> CreateFollowerStopper(const ControllerContext& ctx, const Params& params) {
-  return std::make_unique<WaveDamper>(ctx, ReadWaveDamperConfig("follower_stopper", params));
+  return std::make_unique<WaveDamper>(ctx, ReadWaveDamperConfig(WaveDamperLaw::kFollowerStopper, params));
 }
 
 std::unique_ptr<Controller> CreatePiSaturation(const ControllerContext& ctx, const Params& params) {
-  return std::make_unique<WaveDamper>(ctx, ReadWaveDamperConfig("pi_saturation", params));
+  return std::make_unique<WaveDamper>(ctx, ReadWaveDamperConfig(WaveDamperLaw::kPiSaturation, params));
 }
 
 }  // namespace mixsim

@@ -15,15 +15,16 @@
 
 #include <deque>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "controllers/api/controller.h"
 
 namespace mixsim {
 
+enum class WaveDamperLaw { kFollowerStopper, kPiSaturation };  // one per plugin
+
 struct WaveDamperConfig {
-  std::string law;              // follower_stopper | pi_saturation (the plugin's name)
+  WaveDamperLaw law = WaveDamperLaw::kFollowerStopper;
   double desired_speed_mps = 0;  // follower_stopper: U; 0 = the reference speed
   double speed_time_s = 0;       // time constant of the speed tracking; 0 = dt (one step)
   // follower_stopper (Stern et al. 2018, Table 1)
@@ -35,7 +36,7 @@ struct WaveDamperConfig {
 };
 
 // Reads the config strictly for the plugin `law`; throws ConfigError.
-WaveDamperConfig ReadWaveDamperConfig(const std::string& law, const Params& params);
+WaveDamperConfig ReadWaveDamperConfig(WaveDamperLaw law, const Params& params);
 
 class WaveDamper final : public Controller {
  public:

@@ -31,12 +31,11 @@
 #include "common/error.h"
 #include "models/driver_factory.h"
 #include "sim/kinematic_plant.h"
+#include "sim/metrics.h"
 #include "sim/world_loader.h"
 
 namespace mixsim {
 namespace {
-
-constexpr double kDracHighMps2 = 3.4;
 
 struct Outcome {
   bool collided = false;
@@ -102,7 +101,7 @@ Outcome ReplayBehindMostRoom(const WorldSpec& w, double brake_mps2) {
     }
     const double closing = v_hv - v1;
     if (closing > 0.0) {
-      const double drac = g > 0.0 ? closing * closing / (2.0 * g) : std::numeric_limits<double>::infinity();
+      const double drac = DracMps2(g, closing);
       if (drac > out.max_drac_mps2) {
         out.max_drac_mps2 = drac;
         out.t_max_drac_s = t;
@@ -120,12 +119,21 @@ int Main(int argc, char** argv) {
   }
   const std::string world_path = argv[1];
   const int seeds = std::atoi(argv[2]);
+  if (seeds < 1) {
+    std::fprintf(stderr, "SEEDS: expected a whole number >= 1, got '%s'\n", argv[2]);
+    return 2;
+  }
   std::vector<std::string> overrides;
   double brake_mps2 = 0.0;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--brake") {
       brake_mps2 = std::atof(argv[i + 1]);
+      if (!(brake_mps2 >= 0.0) || !std::isfinite(brake_mps2)) {
+        std::fprintf(stderr, "--brake: expected a deceleration >= 0 in m/s^2 (0: the world's own), got '%s'\n",
+                     argv[i + 1]);
+        return 2;
+      }
     } else if (flag == "--set") {
       overrides.push_back(argv[i + 1]);
     } else {
