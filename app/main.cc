@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/command.h"
+#include "common/allocator.h"
 #include "common/error.h"
 #include "common/interrupt.h"
 #include "sim/simulation.h"
@@ -76,4 +77,7 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace mixsim
 
-int main(int argc, char** argv) { return mixsim::Main(argc, argv); }
+int main(int argc, char** argv) {
+  mixsim::TuneAllocatorForRepeatedSolves();
+  return mixsim::Main(argc, argv);
+}

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/allocator.h"
 #include "sim/kinematic_plant.h"
 #include "sim/metrics.h"
 #include "sim/runner.h"
@@ -109,4 +110,7 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace mixsim
 
-int main(int argc, char** argv) { return mixsim::Main(argc, argv); }
+int main(int argc, char** argv) {
+  mixsim::TuneAllocatorForRepeatedSolves();  // as the CLI runs a controller
+  return mixsim::Main(argc, argv);
+}

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/allocator.h"
 #include "controllers/api/controller.h"
 #include "controllers/mpc/mpc_config.h"
 #include "controllers/mpc/nominal.h"
@@ -185,6 +186,7 @@ int Usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mixsim::TuneAllocatorForRepeatedSolves();  // as the CLI runs a controller
   std::string formulation = "auto", cases = "all";
   bool trace = false;
   KeyValues extra;

@@ -1,8 +1,9 @@
 # common/: the bottom layer. Errors with source marks, strict parameter reading (from
-# YAML), the one CSV reader, number formatting, SHA-256, the normal quantile, typo detection, the reproducibility tolerances, and the run files' names and
+# YAML), the one CSV reader, number formatting, SHA-256, the normal quantile, typo detection, the reproducibility tolerances, the process's heap tuning, and the run files' names and
 # shared code (run_files: JSON through nlohmann-json). Uses nothing of the project.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(mixsim_common STATIC
+  allocator.cc
   error.cc
   params.cc
   typo.cc

@@ -3,7 +3,7 @@
 # driver_factory.cc; gp*, hitl_data are shared by the learned types.
 add_library(mixsim_models STATIC
   driver_factory.cc human_prior.cc
-  residual_gp/residual_gp.cc residual_gp/online_residual.cc
+  residual_gp/residual_gp.cc residual_gp/online_residual.cc residual_gp/noise_scale.cc
   arx.cc arx/arx_driver.cc arx/driver_type.cc)
 target_include_directories(mixsim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mixsim_models PUBLIC mixsim_common Eigen3::Eigen)

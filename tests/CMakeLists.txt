@@ -56,6 +56,7 @@ target_compile_definitions(plugin_loader_test PRIVATE MIXSIM_TEST_PLUGIN_DIR="${
 mixsim_add_test(gp_test SOURCES models/gp_test.cc LIBS mixsim_models)
 # models/residual_gp/: what a controller learns online about the human it follows.
 mixsim_add_test(online_residual_test SOURCES models/residual_gp/online_residual_test.cc LIBS mixsim_models)
+mixsim_add_test(noise_scale_test SOURCES models/residual_gp/noise_scale_test.cc LIBS mixsim_models)
 mixsim_add_test(residual_model_test SOURCES models/residual_gp/residual_model_test.cc LIBS mixsim_models)
 mixsim_add_test(gp_train_test SOURCES models/gp_train_test.cc LIBS mixsim_models)
 mixsim_add_test(hitl_data_test SOURCES models/hitl_data_test.cc LIBS mixsim_models)

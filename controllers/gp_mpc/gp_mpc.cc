@@ -76,8 +76,11 @@ std::shared_ptr<const ResidualGp> UnexplainedAccelerationOnly(const IdmHuman& hu
   ResidualGpParams p;
   p.ou_std_mps2 = human.ou.sigma_mps2;
   p.ou_theta_s = human.ou.theta_s;
-  // What no OU process explains; small, so that the model's own OU is the variance.
+  // What no OU process explains; small, so that the model's own OU is the variance. With
+  // no inducing inputs f is white noise of variance sigma_f^2 at every input (FITC's
+  // lambda(x) = k(x, x)): small too, or it would stand in for eta's fast part.
   p.white_std_mps2 = 0.01;
+  p.signal_std_mps2 = 0.01;
   return std::make_shared<const ResidualGp>(p);
 }
 

@@ -265,7 +265,7 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
   }
   const Eigen::MatrixXd& P = learner->cov();
   const double eta_step = learner->eta_step_std();
-  const double white = learner->gp().params().white_std_mps2;
+  const double white_var = learner->white_var_m2ps4();
   jac_.resize(3 + m);
   pj_.resize(3 + m);
   // A local (a default-constructed LDLT member leaves its status unset, which a copy reads).
@@ -292,14 +292,14 @@ void HumanPredictor::Predict(const Observation& obs, double p0, double v0, const
     const Eigen::VectorXd w = P.bottomLeftCorner(m, 3) * j.head(3);
     double epistemic = ju.dot(P.bottomRightCorner(m, m) * ju) + 2.0 * ju.dot(w) + w.dot(puu.solve(w));
     epistemic = std::clamp(epistemic, 0.0, var);
-    // eta's innovations after t_k, and the per-step FITC and white noise.
+    // eta's innovations after t_k, and the per-step FITC and white noise (at their learned sizes).
     for (int s = 0; s + 1 < n; ++s) {
       double r = 0.0;
       for (int l = s + 1; l < n; ++l) r += g[l] * eta_step * rho_pow_[l - 1 - s];
       var += r * r;
     }
     for (int l = 0; l < n; ++l) {
-      var += g[l] * g[l] * (lambda_[l] + white * white);
+      var += g[l] * g[l] * (lambda_[l] + white_var);
       epistemic += g[l] * g[l] * lambda_[l];
     }
     out->p_var_m2[i - 1] = var;

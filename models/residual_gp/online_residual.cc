@@ -6,7 +6,8 @@
 namespace mixsim {
 namespace {
 
-constexpr double kStoppedMps = 0.05;  // below this the human counts as stopped
+constexpr double kStoppedMps = 0.05;        // below this the human counts as stopped
+constexpr double kDepartureStdMps2 = 0.5;  // see Advance
 
 }  // namespace
 
@@ -14,8 +15,15 @@ OnlineResidual::OnlineResidual(std::shared_ptr<const ResidualGp> gp, double dt_s
   if (!gp_ || !(dt_s > 0.0)) throw std::invalid_argument("OnlineResidual: needs a model and dt > 0");
   const ResidualGpParams& q = gp_->params();
   rho_ = std::exp(-dt_ / q.ou_theta_s);
-  eta_step_std_ = std::sqrt(1.0 - rho_ * rho_) * q.ou_std_mps2;
+  if (q.ou_std_mps2 > 0.0) scale_.emplace(q.ou_std_mps2, rho_);
   Reset();
+}
+
+void OnlineResidual::SetEtaStep() {
+  const double s2 = scale_ ? scale_->scale_second_moment() : 1.0;
+  eta_step_std_ = std::sqrt((1.0 - rho_ * rho_) * s2) * gp_->params().ou_std_mps2;
+  const double eps = gp_->params().white_std_mps2;
+  white_var_ = eps * eps + (scale_ ? scale_->white_var_m2ps4() : 0.0);
 }
 
 void OnlineResidual::Reset() {
@@ -25,6 +33,8 @@ void OnlineResidual::Reset() {
   a_ = Eigen::VectorXd::Zero(gp_->num_inducing());
   pv_ = Eigen::VectorXd::Zero(n);
   started_ = false;
+  if (scale_) scale_->Reset();
+  SetEtaStep();
 }
 
 void OnlineResidual::Update(int row, double y, double var) {
@@ -45,13 +55,19 @@ void OnlineResidual::Measure(double p_m, double v_mps, double sigma_p_m, double 
     p_.setZero();
     p_(kP, kP) = sigma_p_m * sigma_p_m;
     p_(kV, kV) = sigma_v_mps * sigma_v_mps;
-    p_(kEta, kEta) = q.ou_std_mps2 * q.ou_std_mps2;
+    const double s2 = scale_ ? scale_->scale_second_moment() : 1.0;
+    p_(kEta, kEta) = s2 * q.ou_std_mps2 * q.ou_std_mps2;
     if (m > 0) p_.bottomRightCorner(m, m) = gp_->k_zz();
+    if (scale_) scale_->Measure(p_m, v_mps, sigma_p_m, sigma_v_mps);
     started_ = true;
     return;
   }
   Update(kP, p_m, sigma_p_m * sigma_p_m);
   Update(kV, v_mps, sigma_v_mps * sigma_v_mps);
+  if (scale_) {
+    scale_->Measure(p_m, v_mps, sigma_p_m, sigma_v_mps);
+    SetEtaStep();
+  }
 }
 
 void OnlineResidual::Advance(double a_model_mps2, const ResidualInput& x) {
@@ -59,9 +75,16 @@ void OnlineResidual::Advance(double a_model_mps2, const ResidualInput& x) {
   const double T = dt_;
   const ResidualGpParams& q = gp_->params();
   const double lambda = gp_->Weights(x, a_.data());
-  const double r_mean = (m > 0 ? a_.dot(z_.tail(m)) : 0.0) + z_[kEta];
-  const double v_next = z_[kV] + T * (a_model_mps2 + r_mean);
+  const double f_mean = m > 0 ? a_.dot(z_.tail(m)) : 0.0;
+  const double v_next = z_[kV] + T * (a_model_mps2 + f_mean + z_[kEta]);
   const bool stopped = z_[kV] < kStoppedMps && v_next <= kStoppedMps;
+  if (scale_) {
+    // eta's scale is scored with f as this filter knows it: its mean, and its variance as noise.
+    const double f_var = m > 0 ? a_.dot(p_.bottomRightCorner(m, m) * a_) : 0.0;
+    scale_->Advance(T, a_model_mps2 + f_mean,
+                    stopped ? kDepartureStdMps2 * kDepartureStdMps2 : f_var + lambda + q.white_std_mps2 * q.white_std_mps2,
+                    stopped);
+  }
 
   // P <- F P F' with F the identity but for the rows of p, v and eta (structured, O(n M)).
   auto apply_rows = [&](Eigen::MatrixXd* mat) {
@@ -84,8 +107,9 @@ void OnlineResidual::Advance(double a_model_mps2, const ResidualInput& x) {
   z_[kEta] *= rho_;
   // Process noise: eta's innovation, and on the speed the FITC variance and sigma_eps.
   p_(kEta, kEta) += eta_step_std_ * eta_step_std_;
-  if (!stopped) p_(kV, kV) += T * T * (lambda + q.white_std_mps2 * q.white_std_mps2);
-  else p_(kV, kV) += 1e-8;  // a stopped car's speed is known
+  // A stopped car stays stopped unless it departs; when it departs is this human's, not the
+  // model's, so its speed keeps an uncertainty of a departure's acceleration.
+  p_(kV, kV) += T * T * (stopped ? kDepartureStdMps2 * kDepartureStdMps2 : lambda + white_var_);
 }
 
 }  // namespace mixsim

@@ -13,13 +13,22 @@
 // variance a(x)^T P_uu a(x) shrinks where the human has been watched and stays at the
 // prior sigma_f^2 where it has not (lambda(x) -> sigma_f^2 far from the inducing inputs).
 // A stopped human (measured and predicted speed at 0) tells nothing about its residual: the
-// speed row is then decoupled from eta and u.
+// speed row is then decoupled from eta and u, and keeps the uncertainty of a departure the
+// model did not foresee (a 0.5 m/s^2 acceleration noise: when this human sets off is its own).
+//
+// The noise's size is learned too (noise_scale.h): sigma_eta^2 above is the prior's times
+// the posterior E[s^2] of this human's scale, and the speed's white noise gets the
+// posterior E[w^2] of a fast acceleration noise on top of sigma_eps^2, both updated every
+// measurement, so the filter's process noise and what a prediction adds (eta_step_std,
+// white_var) follow the human watched.
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include <Eigen/Core>
 
+#include "models/residual_gp/noise_scale.h"
 #include "models/residual_gp/residual_gp.h"
 
 namespace mixsim {
@@ -43,14 +52,21 @@ class OnlineResidual {
   int size() const { return static_cast<int>(z_.size()); }
   const ResidualGp& gp() const { return *gp_; }
   double rho() const { return rho_; }
-  // sqrt(1 - rho^2) sigma_eta: eta's innovation per step.
+  // sqrt((1 - rho^2) E[s^2]) sigma_eta: eta's innovation per step, at the learned scale.
   double eta_step_std() const { return eta_step_std_; }
+  // The white acceleration variance per step besides f's: sigma_eps^2 + E[w^2].
+  double white_var_m2ps4() const { return white_var_; }
+  // The learned sizes (empty when the prior's sigma_eta is 0: nothing is learned).
+  const NoiseScalePosterior* noise() const { return scale_ ? &*scale_ : nullptr; }
 
  private:
   void Update(int row, double y, double var);
 
   std::shared_ptr<const ResidualGp> gp_;
-  double dt_ = 0.1, rho_ = 1.0, eta_step_std_ = 0.0;
+  void SetEtaStep();
+
+  double dt_ = 0.1, rho_ = 1.0, eta_step_std_ = 0.0, white_var_ = 0.0;
+  std::optional<NoiseScalePosterior> scale_;  // empty when the prior's sigma_eta is 0
   bool started_ = false;
   Eigen::VectorXd z_;
   Eigen::MatrixXd p_;
