@@ -3,7 +3,7 @@
 // those come from mmap and go back with munmap, or the heap top is trimmed and grown again,
 // so every control step pays page faults and page-table work in the kernel (measured in
 // docs/performance.md, "The heap"). Called first thing by every program that steps
-// controllers (the CLI, the benches): blocks below 64 MiB come from the heap, and up to
+// controllers (the CLI, the benches): blocks below 32 MiB come from the heap, and up to
 // 128 MiB of free heap is kept rather than returned. Results are unchanged (no number
 // depends on where memory lives); a process holds at most that much more memory.
 // No effect on a C library other than glibc.

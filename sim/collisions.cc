@@ -25,28 +25,25 @@ bool InContact(const WorldSpec& world, const SimState& s, int pair) {
   return BumperGapM(world, s, pair) < kContactToleranceM;
 }
 
-std::vector<CollisionEvent> CollisionTracker::Start(const WorldSpec& world, const SimState& s) {
-  world_ = &world;
-  touching_.assign(world.NumAvs(), false);
-  closing_mps_.assign(world.NumAvs(), 0.0);
-  for (int i = 0; i < world.NumAvs(); ++i) closing_mps_[i] = ClosingMps(s, i);
-  return Begun(s);
-}
-
-std::vector<CollisionEvent> CollisionTracker::Next(const SimState& s) { return Begun(s); }
-
-std::vector<CollisionEvent> CollisionTracker::Begun(const SimState& s) {
+std::vector<CollisionEvent> NextContacts(const WorldSpec& world, const SimState& s, ContactState* c) {
   std::vector<CollisionEvent> events;
-  const std::vector<std::string> names = run_files::VehicleNames(world_->NumAvs());
-  for (int i = 0; i < world_->NumAvs(); ++i) {
-    const bool hit = InContact(*world_, s, i);
-    if (hit && !touching_[i]) {
-      events.push_back({s.t_s, i, run_files::PairName(names[i], names[i + 1]), closing_mps_[i]});
+  const std::vector<std::string> names = run_files::VehicleNames(world.NumAvs());
+  for (int i = 0; i < world.NumAvs(); ++i) {
+    const bool hit = InContact(world, s, i);
+    if (hit && !c->touching[i]) {
+      events.push_back({s.t_s, i, run_files::PairName(names[i], names[i + 1]), c->closing_mps[i]});
     }
-    touching_[i] = hit;
-    closing_mps_[i] = ClosingMps(s, i);
+    c->touching[i] = hit;
+    c->closing_mps[i] = ClosingMps(s, i);
   }
   return events;
+}
+
+std::vector<CollisionEvent> StartContacts(const WorldSpec& world, const SimState& s, ContactState* c) {
+  c->touching.assign(world.NumAvs(), false);
+  c->closing_mps.assign(world.NumAvs(), 0.0);
+  for (int i = 0; i < world.NumAvs(); ++i) c->closing_mps[i] = ClosingMps(s, i);
+  return NextContacts(world, s, c);
 }
 
 }  // namespace mixsim

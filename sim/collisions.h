@@ -34,19 +34,24 @@ double BumperGapM(const WorldSpec& world, const SimState& s, int pair);
 bool InContact(const WorldSpec& world, const SimState& s, int pair);
 
 // Follows the pairs from state to state and reports the contacts that begin.
+// The contacts already present at `s` count as collisions at t_0 (with the closing speed
+// at t_0); `contacts` starts from them.
+std::vector<CollisionEvent> StartContacts(const WorldSpec& world, const SimState& s, ContactState* contacts);
+// The contacts that begin at `s`, the state after the last one given.
+std::vector<CollisionEvent> NextContacts(const WorldSpec& world, const SimState& s, ContactState* contacts);
+
+// The same for an observer, which keeps its own contacts (sim/metrics.h).
 class CollisionTracker {
  public:
-  // The contacts already present at the start count as collisions at t_0 (with the
-  // closing speed at t_0).
-  std::vector<CollisionEvent> Start(const WorldSpec& world, const SimState& s);
-  // The contacts that begin at `s`, the state after the last one given.
-  std::vector<CollisionEvent> Next(const SimState& s);
+  std::vector<CollisionEvent> Start(const WorldSpec& world, const SimState& s) {
+    world_ = &world;
+    return StartContacts(world, s, &contacts_);
+  }
+  std::vector<CollisionEvent> Next(const SimState& s) { return NextContacts(*world_, s, &contacts_); }
 
  private:
-  std::vector<CollisionEvent> Begun(const SimState& s);
   const WorldSpec* world_ = nullptr;
-  std::vector<bool> touching_;
-  std::vector<double> closing_mps_;
+  ContactState contacts_;
 };
 
 }  // namespace mixsim

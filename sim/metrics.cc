@@ -229,12 +229,16 @@ void MetricsCollector::SampleTraffic(const SimState& s) {
     const double a = is_hv ? s.hv_a_mps2 : s.av_a_mps2[i];
     if (a < -kBrakingEventMps2 && !braking_[i]) m_.braking_events[i] += 1.0;
     braking_[i] = a < -kBrakingEventMps2;
-    const VehicleParams& car = is_hv ? world_->plant.hv : world_->plant.av;
-    const double v_mean = 0.5 * (v + prev_v_[i]);
-    double force = car.mass_kg * a + 0.5 * kAirDensityKgpm3 * car.drag_cd * car.frontal_area_m2 * v_mean * v_mean;
-    if (v_mean > 0.0) force += car.rolling_resistance * car.mass_kg * kGravityMps2;
-    const double work = force * v_mean * world_->dt_s;
-    if (work > 0.0) m_.drive_energy_j[i] += work / car.powertrain.efficiency;
+    if (!s.telemetry.empty()) {
+      m_.drive_energy_j[i] = s.telemetry[i].engine_work_j;  // a physics plant: its engine's own work
+    } else {
+      const VehicleParams& car = is_hv ? world_->plant.hv : world_->plant.av;
+      const double v_mean = 0.5 * (v + prev_v_[i]);
+      double force = car.mass_kg * a + 0.5 * kAirDensityKgpm3 * car.drag_cd * car.frontal_area_m2 * v_mean * v_mean;
+      if (v_mean > 0.0) force += car.rolling_resistance * car.mass_kg * kGravityMps2;
+      const double work = force * v_mean * world_->dt_s;
+      if (work > 0.0) m_.drive_energy_j[i] += work / car.powertrain.efficiency;
+    }
     prev_v_[i] = v;
   }
   const double mean = sum / static_cast<double>(n);

@@ -56,7 +56,8 @@ inline constexpr double kBrakingEventMps2 = 1.0;
 // The road-load model of the drive energy: over each period, the tractive force
 // F = m a + 1/2 rho C_d A v^2 + C_rr m g (v > 0) at the period's mean speed v, with the
 // vehicle's preset (plant.av / plant.hv: mass, drag, frontal area, rolling resistance);
-// the work F v dt where it is positive, divided by the drivetrain's efficiency.
+// the work F v dt where it is positive, divided by the drivetrain's efficiency. On a
+// physics plant the engine's own positive shaft work instead (VehicleTelemetry).
 inline constexpr double kAirDensityKgpm3 = 1.2;
 inline constexpr double kGravityMps2 = 9.81;
 

@@ -50,12 +50,18 @@ std::vector<std::string> PluginSearchPath(const std::vector<std::string>& extra)
 
 // A controller together with the library that owns its code; destroys the
 // controller before the library can be unloaded.
+// A controller and the library its code lives in. The controller always goes first: a
+// library is unloaded only once no controller of it is left.
 struct LoadedController {
   std::shared_ptr<ControllerPlugin> plugin;
   std::unique_ptr<Controller> controller;
   LoadedController() = default;
   LoadedController(LoadedController&&) = default;
-  LoadedController& operator=(LoadedController&&) = default;
+  LoadedController& operator=(LoadedController&& other) noexcept {
+    controller = std::move(other.controller);  // the old controller, while its library is loaded
+    plugin = std::move(other.plugin);          // then the old library may go
+    return *this;
+  }
   ~LoadedController() { controller.reset(); }
 };
 

@@ -1,11 +1,12 @@
-// Everything that changes during a run: the vehicles, the driver's memory and the
-// physics plant's low-level controllers. Observers (the logger, the metrics) only read
+// Everything that changes during a run: the vehicles, the driver's memory, the
+// physics plant's low-level controllers and how the run stands (contacts, an early end). Observers (the logger, the metrics) only read
 // it; the renderer reads the run files, never this. What is not here is owned by an
 // object that Simulation::Reset rebuilds: the Bullet bodies and drivetrains.
 #pragma once
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "controllers/api/controller.h"
@@ -22,6 +23,7 @@ struct VehicleTelemetry {
   double throttle = 0.0, brake = 0.0;  // pedals in [0, 1] at the end of the period
   int gear = 0;
   double engine_rpm = 0.0;
+  double engine_work_j = 0.0;  // the engine's positive shaft work since t_0 (Drivetrain)
   double lateral_m = 0.0;      // front bumper from the road centreline, > 0 left
   double steer_rad = 0.0;      // front-wheel angle, > 0 left
   double ride_height_m = 0.0;  // centre of gravity above the road under it
@@ -49,6 +51,20 @@ struct SensorState {
   bool started = false;
 };
 
+// Which consecutive pairs touch, and how fast each pair closed, at the last state looked
+// at: a contact is a collision once, when it begins (sim/collisions.h).
+struct ContactState {
+  std::vector<bool> touching;
+  std::vector<double> closing_mps;
+};
+
+// How the run stands: its contacts, and whether it ended before the world's end.
+struct RunStatus {
+  ContactState contacts;
+  bool stopped_at_collision = false;  // on_collision: stop, and a collision began
+  std::string invalid_state;          // empty, or what was wrong with the last state made
+};
+
 struct SimState {
   std::int64_t step = 0;
   double t_s = 0.0;
@@ -67,6 +83,7 @@ struct SimState {
   SensorState sensor;
   V2vChannel v2v;       // the AVs' messages in flight and delivered
   LowLevelState low_level;
+  RunStatus status;
 };
 
 // What one control step did: the command it applied from t_k and how it was found.

@@ -57,9 +57,9 @@ void Simulation::Reset() {
   state_.v2v = V2vChannel(world_.v2v, world_.NumAvs(), world_.dt_s, world_.seed ^ 0x7a2b9c4d5e6f0123ULL);
   driver_->Reset(Perceive(), &state_.driver);
   controller_->Reset();
-  const bool collided = !collisions_.Start(world_, state_).empty();
-  stopped_at_collision_ = collided && world_.StopsAtCollision();
-  invalid_state_.clear();  // a rerun starts valid, whatever ended the last one
+  state_.status = RunStatus{};  // a rerun starts valid, whatever ended the last one
+  const bool collided = !StartContacts(world_, state_, &state_.status.contacts).empty();
+  state_.status.stopped_at_collision = collided && world_.StopsAtCollision();
 }
 
 DriverInput Simulation::Perceive() const {
@@ -170,10 +170,10 @@ const StepRecord& Simulation::Step() {
   state_.v2v.Send(record_.step, record_.command.av_a_mps2);  // what each AV was commanded from t_k
   record_.hv_a_mps2 = state_.hv_a_mps2;
   record_.hv_a_cmd_mps2 = hv.a_mps2;
-  invalid_state_ = InvalidQuantity(state_);
-  if (!invalid_state_.empty()) return record_;
-  const bool collided = !collisions_.Next(state_).empty();
-  if (collided && world_.StopsAtCollision()) stopped_at_collision_ = true;
+  state_.status.invalid_state = InvalidQuantity(state_);
+  if (!state_.status.invalid_state.empty()) return record_;
+  const bool collided = !NextContacts(world_, state_, &state_.status.contacts).empty();
+  if (collided && world_.StopsAtCollision()) state_.status.stopped_at_collision = true;
   return record_;
 }
 

@@ -41,18 +41,21 @@ class Simulation {
   Simulation(const WorldSpec& world, Controller* controller, Plant* plant,
              const DriverModel* driver);
 
-  // Restores t = 0 exactly: the plant (vehicles and its low level), the driver's state
-  // and the controller (Controller::Reset), so a rerun gives the same bytes.
+  // Restores t = 0 exactly: the plant (vehicles and its low level), the driver's state,
+  // the sensor and V2V streams, the run's status (SimState::status: contacts, an early
+  // end) and the controller (Controller::Reset), so a rerun gives the same bytes.
   void Reset();
   // At the world's end, or, with on_collision: stop, once a state shows a collision
   // (sim/collisions.h): the run ends right after the step that made it.
   // Or once a step made the state non-finite or impossible (InvalidState()).
-  bool Done() const { return state_.step >= world_.Steps() || stopped_at_collision_ || !invalid_state_.empty(); }
-  bool StoppedAtCollision() const { return stopped_at_collision_; }
+  bool Done() const {
+    return state_.step >= world_.Steps() || state_.status.stopped_at_collision || !state_.status.invalid_state.empty();
+  }
+  bool StoppedAtCollision() const { return state_.status.stopped_at_collision; }
   // Empty, or what was wrong with the state the last step made ("hv: speed at t = 1.1 s:
   // expected a finite speed within ±1000 m/s, got nan m/s"); that state is not to be observed (RunToEnd ends
   // the run at the state before it).
-  const std::string& InvalidState() const { return invalid_state_; }
+  const std::string& InvalidState() const { return state_.status.invalid_state; }
   // One control step; returns what was done. Throws ControllerFault (above).
   const StepRecord& Step();
   const SimState& state() const { return state_; }
@@ -73,9 +76,6 @@ class Simulation {
   Command cmd_;
   StepRecord record_;
   int preview_steps_ = 1;
-  CollisionTracker collisions_;
-  bool stopped_at_collision_ = false;
-  std::string invalid_state_;
 };
 
 // Runs the world to its end, calling each observer; `progress` (if set) gets the

@@ -28,6 +28,7 @@ void BulletPlant::Observe(SimState* s) const {
     t.brake = physics_->brake(i);
     t.gear = physics_->drivetrain(i).gear();
     t.engine_rpm = physics_->drivetrain(i).engine_rpm();
+    t.engine_work_j = physics_->drivetrain(i).engine_work_j();
     t.lateral_m = physics_->LateralM(i);
     t.steer_rad = physics_->SteerRad(i);
     t.ride_height_m = physics_->Height(i);

@@ -65,6 +65,7 @@ void Drivetrain::Reset(double v_mps) {
   gear_ = ScheduledGear(0, omega_[0], 0.0);
   since_shift_s_ = p_.powertrain.min_shift_interval_s;
   brake_torque_nm_ = brake_lag_nm_ = 0.0;
+  engine_work_j_ = 0.0;
   engine_rpm_ = std::max(p_.powertrain.idle_rpm, omega_[0] * Ratio(gear_) * kRpmPerRadps);
 }
 
@@ -117,7 +118,9 @@ void Drivetrain::Step(double throttle, double brake, double v, const WheelArray&
   }
   const double ratio = Ratio(gear_);
   engine_rpm_ = std::max(pt.idle_rpm, driven_omega * ratio * kRpmPerRadps);
-  const double wheel_drive_nm = ShaftTorqueNm(engine_rpm_, throttle) * ratio * pt.efficiency / n_driven;
+  const double shaft_nm = ShaftTorqueNm(engine_rpm_, throttle);
+  if (shaft_nm > 0.0) engine_work_j_ += shaft_nm * (engine_rpm_ / kRpmPerRadps) * dt;
+  const double wheel_drive_nm = shaft_nm * ratio * pt.efficiency / n_driven;
   // The engine's inertia, seen through the ratio, is shared by the driven wheels.
   const double j_engine = pt.engine_inertia_kgm2 * ratio * ratio / n_driven;
 

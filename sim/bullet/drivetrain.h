@@ -51,6 +51,10 @@ class Drivetrain {
   int gear() const { return gear_ + 1; }  // 1-based for logs
   double engine_rpm() const { return engine_rpm_; }
   double brake_torque_nm() const { return brake_torque_nm_; }
+  // The engine's positive shaft work since Reset: the integral of torque x engine speed
+  // where the torque drives (engine braking delivers nothing). The figure a fuel map would
+  // be read against; docs/worlds.md, "Traffic and energy".
+  double engine_work_j() const { return engine_work_j_; }
   double wheel_omega(int i) const { return omega_[i]; }
 
  private:
@@ -67,6 +71,7 @@ class Drivetrain {
   double engine_rpm_ = 0.0;
   double brake_torque_nm_ = 0.0;
   double brake_lag_nm_ = 0.0;  // the lag's state before the rate limit
+  double engine_work_j_ = 0.0;
 };
 
 }  // namespace mixsim

@@ -7,13 +7,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "common/run_files.h"
 #include "sim/kinematic_plant.h"
+#include "sim/plugin_loader.h"
 #include "sim/runner.h"
+#include "sim/simulation.h"
 #include "sim/world_loader.h"
 
 namespace mixsim {
@@ -98,6 +102,30 @@ TEST(Collision, StopEndsTheKinematicRunAtTheStepThatMadeIt) {
   EXPECT_NEAR(j.at("first_collision").at("impact_speed_mps").get<double>(), 13.2, 1e-9);
   EXPECT_EQ(j.at("collision_events").size(), 1u);
   EXPECT_EQ(j.at("collision_events")[0], j.at("first_collision"));
+}
+
+// How the run stands is part of its state: the contact and the early end are in
+// SimState::status, and Reset restores t = 0 with nothing of the last run left.
+TEST(Collision, TheRunsStatusIsStateAndResetRestoresIt) {
+  const WorldSpec w = ParseWorld(World(""), "collide.yaml", ".");
+  LoadedController lc = LoadController(w, kPlugins);
+  const std::unique_ptr<Plant> plant = MakePlant(w);
+  const std::unique_ptr<const DriverModel> driver = MakeDriver(w);
+  Simulation sim(w, lc.controller.get(), plant.get(), driver.get());
+  sim.Reset();
+  EXPECT_EQ(sim.state().status.contacts.touching, std::vector<bool>({false, false}));
+  while (!sim.Done()) sim.Step();
+  const SimState ended = sim.state();
+  EXPECT_TRUE(ended.status.stopped_at_collision);
+  EXPECT_EQ(ended.status.contacts.touching, std::vector<bool>({false, true}));
+  EXPECT_EQ(ended.step, 9);
+  sim.Reset();
+  EXPECT_FALSE(sim.Done());
+  EXPECT_FALSE(sim.state().status.stopped_at_collision);
+  EXPECT_EQ(sim.state().status.contacts.touching, std::vector<bool>({false, false}));
+  while (!sim.Done()) sim.Step();
+  EXPECT_EQ(sim.state().step, ended.step);
+  EXPECT_EQ(sim.state().hv_p_m, ended.hv_p_m);
 }
 
 TEST(Collision, ContinueGoesOnAndTheKinematicLogsNeverOverlap) {

@@ -84,5 +84,37 @@ TEST(Drivetrain, MaxDriveForceMatchesTheTorqueMap) {
   EXPECT_NEAR(d.MaxDriveForceN(40.0) * 40.0, 140e3 * 0.90, 0.01 * 140e3);
 }
 
+// The engine's work is what reaches the road, through the driveline's efficiency, plus
+// the little the tyres' slip and the wheels' spin take: a car driven up to speed on its own
+// tyre forces. Coasting with the throttle closed adds nothing.
+TEST(Drivetrain, EngineWorkIsTheWorkAtTheRoadOverTheEfficiency) {
+  const VehicleParams p = VehiclePreset("lincoln_mkz_hybrid");
+  Drivetrain d(p, 1.0);
+  d.Reset(0.0);
+  const double fz = p.mass_kg * 9.81 / 4.0;
+  const WheelArray load{fz, fz, fz, fz};
+  WheelArray fx;
+  const double dt = 1e-3;
+  double v = 0.0, road_work = 0.0;
+  for (int k = 0; k < 20000; ++k) {  // 20 s at 40 % throttle
+    d.Step(0.4, 0.0, v, load, dt, &fx);
+    const double f = fx[0] + fx[1] + fx[2] + fx[3];
+    road_work += f * v * dt;
+    v += dt * (f - RoadLoadN(p, v, 0.0, 9.81, 1.2)) / p.mass_kg;
+  }
+  ASSERT_GT(v, 15.0);
+  const double at_road = d.engine_work_j() * p.powertrain.efficiency;
+  EXPECT_GT(at_road, road_work);
+  EXPECT_LT(at_road, 1.05 * road_work);
+  const double before = d.engine_work_j();
+  for (int k = 0; k < 2000; ++k) {
+    d.Step(0.0, 0.0, v, load, dt, &fx);
+    v += dt * (fx[0] + fx[1] + fx[2] + fx[3] - RoadLoadN(p, v, 0.0, 9.81, 1.2)) / p.mass_kg;
+  }
+  EXPECT_EQ(d.engine_work_j(), before);
+  d.Reset(0.0);
+  EXPECT_EQ(d.engine_work_j(), 0.0);
+}
+
 }  // namespace
 }  // namespace mixsim

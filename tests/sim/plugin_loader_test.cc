@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
 namespace mixsim {
@@ -30,6 +31,24 @@ TEST(PluginLoader, LoadsTheBuiltInControllers) {
     ASSERT_NE(c, nullptr);
     EXPECT_GE(c->PreviewSteps(), 1);
   }
+}
+
+// Moving one loaded controller over another destroys the old controller before its
+// library can be unloaded (the other way round its destructor's code would be gone).
+TEST(PluginLoader, MoveAssignmentDestroysTheOldControllerBeforeItsLibrary) {
+  const auto load = [](const char* name) {
+    LoadedController lc;
+    lc.plugin = ControllerPlugin::Load(name, {kReal});
+    lc.controller = lc.plugin->Create(ControllerContext{}, Params{});
+    return lc;
+  };
+  LoadedController held = load("acc");
+  const std::weak_ptr<ControllerPlugin> acc = held.plugin;
+  held = load("nominal_mpc");  // the only reference to acc's library goes here
+  EXPECT_TRUE(acc.expired());
+  ASSERT_NE(held.controller, nullptr);
+  EXPECT_EQ(std::string(held.plugin->descriptor().name), "nominal_mpc");
+  EXPECT_GE(held.controller->PreviewSteps(), 1);
 }
 
 TEST(PluginLoader, MissingLibraryNamesEveryPathTried) {

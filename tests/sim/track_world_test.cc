@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "common/csv.h"
 #include "sim/bullet/accel_controller.h"
 #include "sim/bullet/physics_world.h"
 #include "sim/runner.h"
@@ -166,6 +169,45 @@ TEST(TrackWorld, TestTrackCompletesWithEveryVehicleOnTheRoad) {
   std::printf("[ info ] test_track nominal_mpc: distance av1 %.2f m, min gap av-hv %.2f m, max lateral %.3f m\n",
               m.distance_m[0], m.min_gap_av_hv_m,
               std::max({m.max_lateral_m[0], m.max_lateral_m[1], m.max_lateral_m[2]}));
+}
+
+// The platoon stays a platoon over the track's stops and goes, under both MPCs: the
+// AV1-AV2 gap (front to front) at each stop of the leader is within 2 m of the one at the
+// stop before (no ratchet), and while both AVs cruise it follows the world's time-gap
+// spacing, 12 m + 0.6 s x v (controllers/README.md, "Spacing"), within 2 m RMS.
+TEST(TrackWorld, ThePlatoonKeepsItsSpacingOverTheStops) {
+  for (const char* c : {"nominal_mpc", "gp_mpc"}) {
+    const WorldSpec w = LoadWorld(std::string(MIXSIM_SOURCE_DIR) + "/worlds/test_track.yaml",
+                                  {std::string("controller.name=") + c});
+    const RunResult r = RunWorld(w, kPlugins);
+    const CsvTable t = CsvTable::Parse(r.files.at("trajectory.csv"), "trajectory.csv");
+    const size_t v1 = t.Find("av1_v_mps"), v2 = t.Find("av2_v_mps"), a1 = t.Find("av1_a_mps2"),
+                 a2 = t.Find("av2_a_mps2"), gap = t.Find("gap_av1_av2_m");
+    std::vector<double> at_stops;
+    double sq = 0.0;
+    int cruising = 0, stopped = 0;
+    for (size_t k = 0; k + 1 < t.num_rows(); ++k) {  // the last row has no acceleration
+      if (t.Number(k, v1) < 0.05 && t.Number(k, v2) < 0.05) {
+        ++stopped;
+      } else {
+        if (stopped >= 10) at_stops.push_back(t.Number(k - 1, gap));  // stood for 1 s or more
+        stopped = 0;
+      }
+      if (std::abs(t.Number(k, a1)) < 0.1 && std::abs(t.Number(k, a2)) < 0.1 && t.Number(k, v2) > 1.0) {
+        const double e = t.Number(k, gap) - (12.0 + 0.6 * t.Number(k, v2));
+        sq += e * e;
+        ++cruising;
+      }
+    }
+    if (stopped >= 10) at_stops.push_back(t.Number(t.num_rows() - 1, gap));
+    ASSERT_GE(at_stops.size(), 2u) << c;
+    for (size_t i = 1; i < at_stops.size(); ++i) EXPECT_NEAR(at_stops[i], at_stops[i - 1], 2.0) << c << " stop " << i;
+    ASSERT_GT(cruising, 50) << c;
+    const double rms = std::sqrt(sq / cruising);
+    EXPECT_LE(rms, 2.0) << c;
+    std::printf("[ info ] test_track %s: gaps at %zu stops %.2f .. %.2f m, cruising spacing RMS error %.2f m (%d rows)\n",
+                c, at_stops.size(), at_stops.front(), at_stops.back(), rms, cruising);
+  }
 }
 
 TEST(TrackWorld, RunsAreByteIdentical) {

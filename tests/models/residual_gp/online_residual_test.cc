@@ -91,5 +91,25 @@ TEST(OnlineResidual, AStoppedHumanTeachesNothing) {
   EXPECT_EQ(l.mean()[OnlineResidual::kV], 0.0);
 }
 
+// When a stopped human sets off is its own: one that departs while the controller's model
+// still holds it is followed within a few steps, not held at 0 by the filter.
+TEST(OnlineResidual, FollowsAHumanThatDepartsBeforeTheModelSays) {
+  const double T = 0.1;
+  OnlineResidual l(Gp(), T);
+  double p = 0.0, v = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    l.Measure(p, v, 0.1, 0.05);
+    l.Advance(0.0, {8.0, v, 0.0});  // the model: still waiting to go
+    const double a = k >= 20 ? 2.0 : 0.0;  // the human: off at 2 m/s^2 from step 20
+    p += T * v;
+    v += T * a;
+    if (k == 26) {
+      EXPECT_NEAR(l.mean()[OnlineResidual::kV], v - T * a, 0.25) << "six steps after departing";
+    }
+  }
+  l.Measure(p, v, 0.1, 0.05);
+  EXPECT_NEAR(l.mean()[OnlineResidual::kV], v, 0.1);
+}
+
 }  // namespace
 }  // namespace mixsim
