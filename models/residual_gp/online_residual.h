@@ -56,8 +56,6 @@ class OnlineResidual {
   double eta_step_std() const { return eta_step_std_; }
   // The white acceleration variance per step besides f's: sigma_eps^2 + E[w^2].
   double white_var_m2ps4() const { return white_var_; }
-  // The learned sizes (empty when the prior's sigma_eta is 0: nothing is learned).
-  const NoiseScalePosterior* noise() const { return scale_ ? &*scale_ : nullptr; }
 
  private:
   void Update(int row, double y, double var);
